@@ -70,6 +70,21 @@ def test_fixed_modes_and_beta_max(ss_plate: ae.Model, ss_result: ae.FlutterResul
     assert none.beta_cr is None and not none.has_flutter and none.mode is None
 
 
+def test_search_extension(ss_plate: ae.Model, ss_result: ae.FlutterResult) -> None:
+    """The default search ends at the first strong onset; ``extend_past_strong`` goes on."""
+    strong = ss_result.first_strong
+    assert strong is not None
+    assert ss_result.beta_searched == strong.beta_onset
+    assert all(c.beta_onset <= ss_result.beta_searched for c in ss_result.coalescences)
+    past = ss_plate.flutter(extend_past_strong=1.5)
+    assert past.beta_cr == ss_result.beta_cr and past.first_strong == strong
+    assert past.beta_searched == pytest.approx(min(1.5 * strong.beta_onset, past.beta_max), rel=1e-12)
+    assert len(past.loci.beta) > len(ss_result.loci.beta)
+    assert past.coalescences[: len(ss_result.coalescences)] == ss_result.coalescences
+    with pytest.raises(ValueError, match="extend_past_strong"):
+        ss_plate.flutter(extend_past_strong=0.5)
+
+
 def test_damping_raises_the_boundary(ss_plate: ae.Model, ss_result: ae.FlutterResult) -> None:
     r = ss_plate.flutter(mu=1e-3 * ss_plate.dofs, damping_ratio=0.0)
     assert r.damped is not None and r.damped.beta is not None

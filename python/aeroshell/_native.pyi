@@ -180,6 +180,7 @@ class Model:
         modes: int | None = None,
         beta_max: float | None = None,
         full_order_check: bool = False,
+        extend_past_strong: float | None = 1.0,
     ) -> dict[str, Any]: ...
 
 @final

@@ -108,6 +108,7 @@ class FlutterResult:
     converged: bool
     history: tuple[ModeCountStep, ...]
     beta_max: float
+    beta_searched: float
     dropped_modes: tuple[int, ...]
     full_order_beta: float | None
     max_residual: float
@@ -155,6 +156,7 @@ class FlutterResult:
             converged=info["converged"],
             history=tuple(ModeCountStep(s["modes"], s["beta_cr"]) for s in info["history"]),
             beta_max=info["beta_max"],
+            beta_searched=info["beta_searched"],
             dropped_modes=tuple(info["dropped_modes"]),
             full_order_beta=info["full_order_beta"],
             max_residual=info["eigen"]["max_residual"],

@@ -178,6 +178,7 @@ class Model:
         modes: int | None = None,
         beta_max: float | None = None,
         full_order_check: bool = False,
+        extend_past_strong: float | None = 1.0,
     ) -> FlutterResult:
         """The flutter boundary in a supersonic flow at ``flow_angle_deg`` from α1.
 
@@ -187,9 +188,14 @@ class Model:
         ``modes`` fixes the modal basis (default: raised until β_cr converges);
         ``beta_max`` limits the search (default: from the modal spectrum).
         ``full_order_check`` verifies β_cr on the full system (small meshes only).
+        ``extend_past_strong``: the search ends at this factor × the first strong
+        coalescence's β (default 1: at it; e.g. 1.5 for loci past flutter in a
+        coalescence plot; ``None``: at ``beta_max``). ``coalescences`` lists every
+        interval opening below ``beta_searched``.
         """
         d = self._model.flutter(
-            flow_angle_deg, mach, curvature_correction, mu, velocity, damping_ratio, modes, beta_max, full_order_check
+            flow_angle_deg, mach, curvature_correction, mu, velocity, damping_ratio, modes, beta_max,
+            full_order_check, extend_past_strong,
         )
         return FlutterResult._from_native(d)
 

@@ -60,6 +60,7 @@ pub(crate) fn request_of(case: &Case) -> Request {
         modes: case.modes.count.map(|c| c as usize),
         beta_max: a.beta_max,
         full_order_check: false,
+        extend_past_strong: aeroshell::flutter::FlutterOptions::default().extend_past_strong,
     }
 }
 

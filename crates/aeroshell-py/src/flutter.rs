@@ -20,6 +20,7 @@ pub(crate) struct Request {
     pub modes: Option<usize>,
     pub beta_max: Option<f64>,
     pub full_order_check: bool,
+    pub extend_past_strong: Option<f64>,
 }
 
 impl Request {
@@ -72,8 +73,10 @@ impl Request {
             modes: self.modes,
             beta_max: self.beta_max,
             full_order_check: self.full_order_check,
+            extend_past_strong: self.extend_past_strong,
             ..FlutterOptions::default()
         };
+        opts.validate()?;
         Ok((flow, opts))
     }
 }

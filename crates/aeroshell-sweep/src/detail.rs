@@ -9,6 +9,11 @@ use aeroshell::flutter::Loci;
 /// point and the critical points of `minimize` (up to this many).
 pub const DETAIL_POINTS: usize = 16;
 
+/// Points with details search on to this factor × the first strong coalescence's β
+/// (the other points stop at it), so that their coalescence diagrams show the loci
+/// past the flutter onset, as the seed's Figs. 14–17.
+pub const DIAGRAM_EXTENSION: f64 = 1.5;
+
 /// Loci and shapes of one point.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointDetail {

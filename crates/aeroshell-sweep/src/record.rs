@@ -58,6 +58,9 @@ pub struct PointRecord {
     pub mode_count_history: Option<Vec<ModeCountRecord>>,
     /// The β search limit.
     pub beta_max: Option<f64>,
+    /// β the search reached: `coalescences` lists every interval opening below it (the
+    /// first strong onset; 1.5 × it for the points with coalescence diagrams).
+    pub beta_searched: Option<f64>,
     /// Circumferential model (shells of revolution; null otherwise).
     pub circumferential_model: Option<String>,
     /// Edge conditions as applied.
@@ -121,6 +124,7 @@ impl PointRecord {
             mode_count_converged: None,
             mode_count_history: None,
             beta_max: None,
+            beta_searched: None,
             circumferential_model: setup.circumferential_model.clone(),
             boundary: setup.boundary.clone(),
             mesh_nx: setup.mesh.0,
@@ -166,6 +170,7 @@ impl PointRecord {
                 .collect(),
         );
         out.beta_max = Some(r.info.beta_max);
+        out.beta_searched = Some(r.info.beta_searched);
         out.dropped_modes = Some(r.info.dropped_modes.iter().map(|i| i + 1).collect());
         out.other_harmonic_modes =
             Some(r.info.other_harmonic_modes.iter().map(|i| i + 1).collect());

@@ -4,7 +4,7 @@
 //! points.
 
 use crate::case::{Case, CaseError};
-use crate::detail::PointDetail;
+use crate::detail::{DIAGRAM_EXTENSION, PointDetail};
 use crate::model;
 use crate::nondim::Scales;
 use crate::plan::Point;
@@ -162,7 +162,13 @@ fn flutter(
 ) -> Result<Outcome, CaseError> {
     let (_, lam, _, _, flow, _) = model::build(&point.case)?;
     let scales = Scales::of(&point.case, &lam);
-    let mut r = match bases.flutter(&flow) {
+    // A coalescence diagram shows the loci past the flutter onset.
+    let extend = if detail {
+        Some(DIAGRAM_EXTENSION)
+    } else {
+        bases.options().extend_past_strong
+    };
+    let mut r = match bases.flutter_extended(&flow, extend) {
         Ok(r) => r,
         Err(e) => {
             let low = bases

@@ -197,3 +197,79 @@ fn modal_boundary_matches_full_order() {
         r.beta_cr.unwrap()
     );
 }
+
+/// The search ends at the first strong coalescence by default; `extend_past_strong`
+/// carries the same march on (β_cr, the first strong coalescence and the first
+/// intervals unchanged, more intervals and loci beyond), and `None` searches to the
+/// limit. Checked on the clamped cross-ply plate, whose first coalescence is strong, and
+/// on a graphite-epoxy [0/0/0/90]s cylinder strip at n = 18 (the seed's Fig. 8 wall at
+/// θ = 0), whose first coalescence is a weak one below the strong one.
+#[test]
+fn search_stops_at_the_first_strong_onset_unless_extended() {
+    use aeroshell::flutter::FlutterBases;
+    use aeroshell::laminate::Material;
+    use aeroshell::mesh::Boundary;
+    use aeroshell::{CircumferentialModel, Geometry, Model, ModelOptions};
+    let plate = square_plate(
+        Laminate::from_layup(boron_epoxy(), "[(0/90)2]s", 0.1, &[]).unwrap(),
+        EdgeCondition::Clamped,
+        5,
+    );
+    let ge = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
+    let cylinder = Model::new(
+        Geometry::Cylinder {
+            length: 40.0,
+            radius: 20.0,
+        },
+        Laminate::from_layup(ge, "[0/0/0/90]s", 0.04, &[]).unwrap(),
+        Boundary::all(EdgeCondition::SimplySupported),
+        ModelOptions {
+            n: Some(18),
+            circumferential: CircumferentialModel::SymmetricStrip,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let opts = FlutterOptions::default();
+    for (name, model, weak_first) in [("plate", &plate, false), ("cylinder", &cylinder, true)] {
+        let bases = FlutterBases::new(model, &opts).unwrap();
+        let flow = Flow::default();
+        let at = bases.flutter(&flow).unwrap();
+        let past = bases.flutter_extended(&flow, Some(1.5)).unwrap();
+        let all = bases.flutter_extended(&flow, None).unwrap();
+        let strong = at.first_strong.clone().expect("a strong coalescence");
+        println!(
+            "{name}: beta_cr {:?} strength {:?}, first strong {} ({:.3}); {} / {} / {} intervals",
+            at.beta_cr,
+            at.strength,
+            strong.beta_onset,
+            strong.strength,
+            at.coalescences.len(),
+            past.coalescences.len(),
+            all.coalescences.len()
+        );
+        assert_eq!(at.strength.unwrap() < opts.strong_threshold, weak_first);
+        assert_eq!(at.info.beta_searched, strong.beta_onset);
+        assert_eq!(
+            at.coalescences.last().map(|c| c.beta_onset),
+            Some(strong.beta_onset),
+            "the first strong onset ends the default search"
+        );
+        assert!(
+            at.coalescences[..at.coalescences.len() - 1]
+                .iter()
+                .all(|c| c.strength < opts.strong_threshold)
+        );
+        let limit = (1.5 * strong.beta_onset).min(at.info.beta_max);
+        assert!(rel(past.info.beta_searched, limit) < 1e-12);
+        assert_eq!(all.info.beta_searched, all.info.beta_max);
+        for r in [&past, &all] {
+            assert_eq!(r.beta_cr, at.beta_cr);
+            assert_eq!(r.first_strong, at.first_strong);
+            assert_eq!(r.info.history, at.info.history);
+            assert_eq!(r.coalescences[..at.coalescences.len()], at.coalescences[..]);
+            assert!(r.loci.beta.len() > at.loci.beta.len());
+        }
+        assert!(all.coalescences.len() >= past.coalescences.len());
+    }
+}

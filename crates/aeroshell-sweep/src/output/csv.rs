@@ -5,7 +5,7 @@ use crate::record::PointRecord;
 use crate::run::RunOutput;
 
 /// Result columns after the swept keys.
-const COLUMNS: [&str; 21] = [
+const COLUMNS: [&str; 22] = [
     "status",
     "beta_cr",
     "omega_cr_rad_s",
@@ -21,6 +21,7 @@ const COLUMNS: [&str; 21] = [
     "modes_used",
     "mode_count_converged",
     "beta_max",
+    "beta_searched",
     "circumferential_model",
     "boundary",
     "mesh_nx",
@@ -68,6 +69,7 @@ fn row(p: &PointRecord) -> Vec<String> {
         opt(p.modes_used),
         opt(p.mode_count_converged),
         opt(p.beta_max),
+        opt(p.beta_searched),
         p.circumferential_model.clone().unwrap_or_default(),
         p.boundary.joined(),
         p.mesh_nx.to_string(),

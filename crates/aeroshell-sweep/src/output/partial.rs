@@ -285,6 +285,7 @@ struct RecordLine {
     mode_count_converged: Option<bool>,
     mode_count_history: Option<Vec<ModeCountLine>>,
     beta_max: Option<Exact>,
+    beta_searched: Option<Exact>,
     circumferential_model: Option<String>,
     boundary: BoundaryLine,
     mesh_nx: usize,
@@ -332,6 +333,7 @@ impl RecordLine {
                     .collect()
             }),
             beta_max: opt(self.beta_max),
+            beta_searched: opt(self.beta_searched),
             circumferential_model: self.circumferential_model,
             boundary: BoundaryNames {
                 x0: b.x0,
@@ -402,6 +404,7 @@ mod tests {
                 beta_cr: Some(0.1),
             }]),
             beta_max: Some(9.75e7),
+            beta_searched: Some(1.5e7),
             circumferential_model: Some("cyclic_strip".into()),
             boundary: BoundaryNames {
                 x0: "clamped".into(),

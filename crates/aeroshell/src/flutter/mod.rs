@@ -120,7 +120,11 @@ pub struct FlutterOptions {
     /// Search limit on β; `None` derives one from the modal spectrum.
     pub beta_max: Option<f64>,
     /// Search on to this factor × the first strong coalescence's β, then stop
-    /// (`None`: search to the limit and report every interval below it).
+    /// (`None`: search to the limit and report every interval below it). The default
+    /// 1 stops at the first strong onset: β_cr, its strength and the first strong
+    /// coalescence are then known, and a further march (as long as the one to β_cr)
+    /// only adds intervals beyond the flutter boundary; coalescence diagrams ask for
+    /// more (the sweep draws them to 1.5).
     pub extend_past_strong: Option<f64>,
     /// Relative precision of the refined boundaries.
     pub refine_tolerance: f64,
@@ -144,7 +148,7 @@ impl Default for FlutterOptions {
             max_modes: 120,
             mode_tolerance: 1e-3,
             beta_max: None,
-            extend_past_strong: Some(1.5),
+            extend_past_strong: Some(1.0),
             refine_tolerance: 1e-6,
             trusted_fraction: 2.0 / 3.0,
             strong_threshold: 0.01,
@@ -268,6 +272,11 @@ impl<'m> FlutterBases<'m> {
             .map_err(Clone::clone)
     }
 
+    /// The options the bases were made with.
+    pub fn options(&self) -> &FlutterOptions {
+        &self.opts
+    }
+
     /// The natural modes of the smallest basis and their diagnostics.
     pub fn modes(&self) -> Result<(&Modes, &EigenInfo)> {
         self.basis(0).map(|b| (&b.modes, &b.info))
@@ -275,18 +284,45 @@ impl<'m> FlutterBases<'m> {
 
     /// The flutter boundary in `flow`, on the smallest basis that converges.
     pub fn flutter(&self, flow: &Flow) -> Result<FlutterResult> {
+        self.flutter_extended(flow, self.opts.extend_past_strong)
+    }
+
+    /// As [`FlutterBases::flutter`] with the final stop `extend_past_strong` in place of
+    /// the options' (a coalescence diagram wants the loci past the flutter onset; a
+    /// sweep point only the first and the first strong coalescence).
+    pub fn flutter_extended(
+        &self,
+        flow: &Flow,
+        extend_past_strong: Option<f64>,
+    ) -> Result<FlutterResult> {
         flow.validate()?;
+        if let Some(x) = extend_past_strong
+            && !(x.is_finite() && x >= 1.0)
+        {
+            return Err(Error::invalid("flutter.extend_past_strong", x, ">= 1"));
+        }
         let last = self.sizes.len() - 1;
-        let mut k = 0;
         let mut prior = Vec::new();
-        let mut previous: Option<FlutterResult> = None;
+        // The last unconverged basis and its loop: the answer when the next basis
+        // cannot be computed.
+        let mut previous: Option<(&Basis, Reduced, result::CountLoop)> = None;
+        let mut k = 0;
         loop {
             let b = match (self.basis(k), previous.take()) {
                 (Ok(b), _) => b,
                 (Err(e), None) => return Err(e),
-                // The next basis could not be computed: the last result stands,
-                // unconverged, and says why.
-                (Err(e), Some(mut r)) => {
+                // The next basis could not be computed: the last one stands, unconverged,
+                // and says why.
+                (Err(e), Some((pb, red, lp))) => {
+                    let mut r = result::finish(
+                        self.model,
+                        &red,
+                        pb.info.clone(),
+                        flow,
+                        &self.opts,
+                        lp,
+                        extend_past_strong,
+                    )?;
                     r.info.basis_error = Some(format!(
                         "basis of {} modes not computed: {e}",
                         self.sizes[k]
@@ -294,19 +330,22 @@ impl<'m> FlutterBases<'m> {
                     return Ok(r);
                 }
             };
-            let r = result::solve(
-                self.model,
-                &b.modal.reduced(flow),
-                b.info.clone(),
-                flow,
-                &self.opts,
-                &prior,
-            )?;
-            if r.info.converged || k == last {
-                return Ok(r);
+            let red = b.modal.reduced(flow);
+            let lp = result::count_loop(&red, &self.opts, &prior)?;
+            // Only the basis the loop settles on marches on to the final stop.
+            if lp.converged || k == last {
+                return result::finish(
+                    self.model,
+                    &red,
+                    b.info.clone(),
+                    flow,
+                    &self.opts,
+                    lp,
+                    extend_past_strong,
+                );
             }
-            prior = r.info.history.clone();
-            previous = Some(r);
+            prior = lp.history.clone();
+            previous = Some((b, red, lp));
             k += 1;
         }
     }
@@ -331,6 +370,6 @@ impl Model {
         flow.validate()?;
         opts.validate()?;
         let reduced = ModalBasis::new(self, modes)?.reduced(flow);
-        result::solve(self, &reduced, einfo, flow, opts, &[])
+        result::solve(self, &reduced, einfo, flow, opts)
     }
 }

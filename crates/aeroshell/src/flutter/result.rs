@@ -97,6 +97,10 @@ pub struct FlutterInfo {
     pub history: Vec<ModeCountStep>,
     /// Search limit used.
     pub beta_max: f64,
+    /// β the undamped search reached: every coalescence interval opening below it is in
+    /// [`FlutterResult::coalescences`] (the first strong onset × `extend_past_strong`,
+    /// or `beta_max`).
+    pub beta_searched: f64,
     /// Zero-frequency in-plane modes left out of the basis (0-based).
     pub dropped_modes: Vec<usize>,
     /// Natural modes of other circumferential harmonics left out (0-based).
@@ -123,7 +127,7 @@ pub struct FlutterResult {
     pub strength: Option<f64>,
     /// The first coalescence at least `strong_threshold` strong (may be the first).
     pub first_strong: Option<Coalescence>,
-    /// Every coalescence interval below the search limit.
+    /// Every coalescence interval opening below `info.beta_searched`.
     pub coalescences: Vec<Coalescence>,
     /// Damped boundary, when the flow has damping or ζ > 0.
     pub damped: Option<DampedBoundary>,
@@ -177,19 +181,24 @@ fn agree(history: &[ModeCountStep], tol: f64) -> bool {
     }
 }
 
-/// The search on one basis. `prior` is the mode-count history already run on a
-/// smaller basis whose modes lead this one: those counts are not marched again.
-pub(super) fn solve(
-    model: &Model,
-    red: &Reduced,
-    einfo: EigenInfo,
-    flow: &Flow,
-    opts: &FlutterOptions,
-    prior: &[ModeCountStep],
-) -> Result<FlutterResult> {
-    let nk = red.len();
-    let beta_max = match opts.beta_max {
-        Some(b) => crate::error::positive("aero.beta_max", b)?,
+/// The mode-count loop on one basis: every count marched to its first onset.
+pub(super) struct CountLoop {
+    /// β_cr against mode count, including the prior counts of smaller bases.
+    pub history: Vec<ModeCountStep>,
+    /// The last count agreed with the two before it (or the count was fixed).
+    pub converged: bool,
+    /// The march of the last count, stopped at its first onset.
+    march: March,
+    /// Its mode count.
+    n: usize,
+    beta_max: f64,
+}
+
+/// The search limit: `opts.beta_max`, or 4 max ω² / ‖K̄a‖₂ (well past any coalescence
+/// of the basis: the aerodynamic term then dominates the spectrum).
+fn search_limit(red: &Reduced, opts: &FlutterOptions) -> Result<f64> {
+    match opts.beta_max {
+        Some(b) => crate::error::positive("aero.beta_max", b),
         None => {
             let wmax = red.modes.omega2.iter().copied().fold(0.0, f64::max);
             let kn = red.ka.norm_l2();
@@ -200,9 +209,20 @@ pub(super) fn solve(
                     "a flow that does work on the modes",
                 ));
             }
-            4.0 * wmax / kn
+            Ok(4.0 * wmax / kn)
         }
-    };
+    }
+}
+
+/// The mode-count loop on one basis. `prior` is the history already run on a smaller
+/// basis whose modes lead this one: those counts are not marched again.
+pub(super) fn count_loop(
+    red: &Reduced,
+    opts: &FlutterOptions,
+    prior: &[ModeCountStep],
+) -> Result<CountLoop> {
+    let nk = red.len();
+    let beta_max = search_limit(red, opts)?;
     let search = |n: usize| CoalescenceSearch {
         beta_max,
         refine_tolerance: opts.refine_tolerance,
@@ -210,8 +230,6 @@ pub(super) fn solve(
         stop: Stop::FirstOnset,
         trusted: trusted(opts, n),
     };
-    // The mode-count loop marches each basis to its first onset; the basis it settles
-    // on then carries on from there to the final stop.
     let fixed = opts.modes.is_some();
     let mut history: Vec<ModeCountStep> = if fixed { Vec::new() } else { prior.to_vec() };
     let done = history.last().map_or(0, |s| s.modes);
@@ -244,16 +262,55 @@ pub(super) fn solve(
             }
         }
     }
-    let Some((n, mut march)) = chosen else {
+    let Some((n, march)) = chosen else {
         return Err(Error::invalid("modes.count", nk, "at least 2 kept modes"));
     };
-    let stop = opts
-        .extend_past_strong
-        .map_or(Stop::Limit, |extend| Stop::FirstStrong {
-            threshold: opts.strong_threshold,
-            extend,
-        });
+    Ok(CountLoop {
+        history,
+        converged,
+        march,
+        n,
+        beta_max,
+    })
+}
+
+/// The search on one basis: the mode-count loop, then [`finish`].
+pub(super) fn solve(
+    model: &Model,
+    red: &Reduced,
+    einfo: EigenInfo,
+    flow: &Flow,
+    opts: &FlutterOptions,
+) -> Result<FlutterResult> {
+    let lp = count_loop(red, opts, &[])?;
+    finish(model, red, einfo, flow, opts, lp, opts.extend_past_strong)
+}
+
+/// The settled basis carries its march on from the first onset to the final stop
+/// (`extend` × the first strong onset, or the limit when `None`), then the damped
+/// boundary, the flutter mode and the optional full-order check.
+pub(super) fn finish(
+    model: &Model,
+    red: &Reduced,
+    einfo: EigenInfo,
+    flow: &Flow,
+    opts: &FlutterOptions,
+    lp: CountLoop,
+    extend: Option<f64>,
+) -> Result<FlutterResult> {
+    let CountLoop {
+        history,
+        converged,
+        mut march,
+        n,
+        beta_max,
+    } = lp;
+    let stop = extend.map_or(Stop::Limit, |extend| Stop::FirstStrong {
+        threshold: opts.strong_threshold,
+        extend,
+    });
     march.run(stop)?;
+    let beta_searched = march.beta();
     let (mut found, loci) = march.finish();
     // Branch indices → natural-mode numbers.
     for c in &mut found {
@@ -312,6 +369,7 @@ pub(super) fn solve(
             converged,
             history,
             beta_max,
+            beta_searched,
             dropped_modes: red.modes.dropped.clone(),
             other_harmonic_modes: red.modes.other_harmonics.clone(),
             eigen: einfo,
