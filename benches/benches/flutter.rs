@@ -78,7 +78,7 @@ fn bench(c: &mut Criterion) {
         beta_max: 4.0 * wmax / red.ka.norm_l2(),
         refine_tolerance: opts.refine_tolerance,
         record_loci: false,
-        stop: Stop::FirstOnset,
+        stop: Stop::FirstOnset { min_strength: 0.0 },
         trusted: (opts.trusted_fraction * red.len() as f64).ceil() as usize,
     };
     let (found, _) = coalescences(&red.modes.omega2, red.ka.as_ref(), &search).expect("march");

@@ -143,8 +143,11 @@ pub struct ModelOptions {
 impl ModelOptions {
     /// Default mesh (nx, ny) for a geometry, circumferential model and wall thickness `h`.
     ///
-    /// Shells of revolution: a fixed strip mesh. Plates: 8 × 8. Curved panels: at least
-    /// 8 × 8, and 4 elements per expected half-wave of the lowest modes along each side,
+    /// Shells of revolution: a fixed strip mesh. Plates: 8 elements along the shorter
+    /// side and as many more along the longer one as keep them square (8 × 16 for a 2 : 1
+    /// plate; at most 64): a 10 × 20 clamped aluminium plate's β_cr is 0.06 % from the
+    /// 16 × 32 value on 8 × 16, 0.9 % on 8 × 8. Curved panels: at least that, and 4
+    /// elements per expected half-wave of the lowest modes along each side,
     /// the half-wave count being the shallow-shell estimate
     /// side/π · (12(1 − ν²))^¼ / √(R h) (ν = 0.3, R the smaller radius of curvature),
     /// i.e. ≈ 0.58 √Z with Batdorf's Z = side²/(R h). The seed's Table 5 panels (a = 10,
@@ -180,13 +183,29 @@ impl ModelOptions {
                 radius_x,
                 radius_y,
             } => (length, width, radius_x.abs().min(radius_y.abs())),
+            Geometry::Plate { length, width } => {
+                return (
+                    square_elements(length, width),
+                    square_elements(width, length),
+                );
+            }
             _ => return (8, 8),
         };
         (
-            panel_elements(l1, radius, thickness),
-            panel_elements(l2, radius, thickness),
+            panel_elements(l1, radius, thickness).max(square_elements(l1, l2)),
+            panel_elements(l2, radius, thickness).max(square_elements(l2, l1)),
         )
     }
+}
+
+/// Elements along a side of length `side` when the other side is `other`: 8 along the
+/// shorter side, proportionally more along the longer one (at most 64); 8 when the data
+/// are not finite and positive.
+fn square_elements(side: f64, other: f64) -> usize {
+    if !(side > 0.0 && other > 0.0 && side.is_finite() && other.is_finite()) {
+        return 8;
+    }
+    ((8.0 * side / other).ceil() as usize).clamp(8, 64)
 }
 
 /// Elements along a curved panel's side: max(8, ⌈4 × expected half-waves⌉) (see

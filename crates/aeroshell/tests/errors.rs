@@ -796,6 +796,10 @@ fn flutter_search_knobs_must_be_finite() {
             extend_past_strong: Some(nan),
             ..d
         },
+        FlutterOptions {
+            min_strength: nan,
+            ..d
+        },
     ] {
         let e = m.flutter(&Flow::default(), &o).unwrap_err();
         assert!(
@@ -803,4 +807,19 @@ fn flutter_search_knobs_must_be_finite() {
             "{e}"
         );
     }
+    // A negligible level above the strong one would hide strong coalescences.
+    let e = m
+        .flutter(
+            &Flow::default(),
+            &FlutterOptions {
+                min_strength: 0.5,
+                ..d
+            },
+        )
+        .unwrap_err();
+    assert!(
+        e.to_string().contains("flutter.min_strength")
+            && e.to_string().contains("flutter.strong_threshold"),
+        "{e}"
+    );
 }

@@ -273,3 +273,64 @@ fn search_stops_at_the_first_strong_onset_unless_extended() {
         assert!(all.coalescences.len() >= past.coalescences.len());
     }
 }
+
+/// A clamped 2 : 1 aluminium plate with the flow along its short side (a = 10, b = 20):
+/// near-crossings of nearly uncoupled higher modes open negligible coalescences
+/// (strength ~1e-5) whose β depends on the mesh and basis (FE: 422 on 8², 172 on 16 × 32,
+/// 65 on 24²; the Ritz reference with 12 × 12 functions finds one at 91 between modes
+/// near ω = 12 700 rad/s); they are listed but are not β_cr. β_cr on the default mesh
+/// (8 × 16) is the first significant coalescence (modes 5–6, strength 5e-3), converged
+/// in mode count, and within 0.1 % of the 16 × 32 mesh's (measured 0.06 %; there the
+/// loop ends 0.104 % short of its 0.1 % tolerance over 60–120 modes).
+#[test]
+fn oblong_clamped_plate_ignores_negligible_crossings() {
+    use aeroshell::mesh::Boundary;
+    use aeroshell::{Geometry, Model, ModelOptions};
+    let opts = FlutterOptions::default();
+    let solve = |mesh: Option<(usize, usize)>| {
+        let model = Model::new(
+            Geometry::Plate {
+                length: 10.0,
+                width: 20.0,
+            },
+            Laminate::single(alu(), 0.1).unwrap(),
+            Boundary::all(EdgeCondition::Clamped),
+            ModelOptions {
+                nx: mesh.map(|m| m.0),
+                ny: mesh.map(|m| m.1),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let r = model.flutter(&Flow::default(), &opts).unwrap();
+        let beta = r.beta_cr.unwrap();
+        println!(
+            "clamped 10 x 20 on {} x {}: beta_cr {beta:.3} modes {:?} strength {:?}, converged {}; before it {:?}",
+            model.mesh().nx(),
+            model.mesh().ny(),
+            r.coalescing_modes,
+            r.strength,
+            r.info.converged,
+            r.coalescences
+                .iter()
+                .take_while(|c| c.beta_onset < beta)
+                .map(|c| (c.modes, c.beta_onset, c.strength))
+                .collect::<Vec<_>>()
+        );
+        assert!(r.strength.unwrap() >= 1e-3);
+        for c in r.coalescences.iter().take_while(|c| c.beta_onset < beta) {
+            assert!(c.strength < opts.min_strength, "{c:?} below beta_cr");
+        }
+        ((model.mesh().nx(), model.mesh().ny()), r)
+    };
+    let (mesh, coarse) = solve(None);
+    assert_eq!(mesh, (8, 16));
+    assert!(coarse.info.converged, "{:?}", coarse.info.history);
+    let (_, fine) = solve(Some((16, 32)));
+    assert!(
+        fine.coalescences[0].strength < opts.min_strength,
+        "the fine mesh has a negligible crossing first"
+    );
+    let (b0, b1) = (coarse.beta_cr.unwrap(), fine.beta_cr.unwrap());
+    assert!(rel(b0, b1) < 1e-3, "8 x 16: {b0}, 16 x 32: {b1}");
+}

@@ -175,8 +175,9 @@ fn ss_mode_count_study() {
     }
 }
 
-/// The default mesh rule: plates stay 8 × 8; the seed's Table 5 panels (Z = a²/(Rh) = 50) get
-/// 17 × 17; a thicker panel (Z = 5) stays at 8 × 8.
+/// The default mesh rule: square plates get 8 × 8, oblong ones 8 along the shorter side and
+/// square elements (8 × 16, 32 × 8); the seed's Table 5 panels (Z = a²/(Rh) = 50) get
+/// 17 × 17; a thicker panel (Z = 5) stays at 8 × 8, a thicker 2 : 1 one at 16 × 8.
 #[test]
 fn default_mesh_rule() {
     use aeroshell::CircumferentialModel::SymmetricStrip;
@@ -187,6 +188,19 @@ fn default_mesh_rule() {
     assert_eq!(
         ModelOptions::default_mesh(&plate, SymmetricStrip, 0.01),
         (8, 8)
+    );
+    for ((length, width), mesh) in [((10.0, 20.0), (8, 16)), ((40.0, 10.0), (32, 8))] {
+        let g = Geometry::Plate { length, width };
+        assert_eq!(ModelOptions::default_mesh(&g, SymmetricStrip, 0.1), mesh);
+    }
+    let long = Geometry::CylindricalPanel {
+        length: 2.0 * A,
+        width: A,
+        radius: R,
+    };
+    assert_eq!(
+        ModelOptions::default_mesh(&long, SymmetricStrip, 0.1),
+        (16, 8)
     );
     for g in [
         Geometry::CylindricalPanel {

@@ -37,8 +37,12 @@ pub struct CoalescenceSearch {
 /// When a search may end before its limit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Stop {
-    /// At the first onset (enough for the mode-count loop).
-    FirstOnset,
+    /// At the first onset of a coalescence at least `min_strength` strong (enough for
+    /// the mode-count loop; weaker ones on the way are recorded).
+    FirstOnset {
+        /// Strength below which a coalescence is negligible.
+        min_strength: f64,
+    },
     /// At `extend` × the onset of the first coalescence at least `threshold` strong.
     FirstStrong {
         /// Strength that counts as strong.
@@ -54,7 +58,10 @@ impl Stop {
     /// The β at which a search with coalescences `found` (in order of onset) may end.
     fn limit(&self, found: &[Coalescence], beta_max: f64) -> f64 {
         let at = match *self {
-            Stop::FirstOnset => found.first().map(|c| c.beta_onset),
+            Stop::FirstOnset { min_strength } => found
+                .iter()
+                .find(|c| c.strength >= min_strength)
+                .map(|c| c.beta_onset),
             Stop::FirstStrong { threshold, extend } => found
                 .iter()
                 .find(|c| c.strength >= threshold)
@@ -482,7 +489,7 @@ mod tests {
             trusted: 2,
         };
         let mut m = March::new(&[1.0, 4.0], ka.as_ref(), &s);
-        m.run(Stop::FirstOnset).unwrap();
+        m.run(Stop::FirstOnset { min_strength: 0.0 }).unwrap();
         let found = m.found().to_vec();
         assert_eq!(found.len(), 1);
         let c = &found[0];

@@ -134,6 +134,19 @@ pub struct FlutterOptions {
     pub trusted_fraction: f64,
     /// Strength (growth rate / frequency just past onset) that marks a strong coalescence.
     pub strong_threshold: f64,
+    /// Strength below which a coalescence is negligible: reported in
+    /// [`FlutterResult::coalescences`] but neither β_cr nor tracked by the mode-count
+    /// loop. Default 10⁻⁴ (a growth rate of 0.01 % of the frequency, removed by any
+    /// structural damping). Such coalescences are near-crossings of two nearly uncoupled
+    /// modes; where they open depends on accidental near-degeneracies of the mesh and
+    /// basis, so it has no converged value (as modes are added, ever closer pairs cross
+    /// at ever lower β). Measured: a clamped 10 × 20 aluminium plate has one between
+    /// modes 22 and 23 at β = 422, 290, 172 and 65 on 8², 12 × 24, 16 × 32 and 24²
+    /// meshes, strengths 1e-5 to 6e-5, while its first significant coalescence (modes
+    /// 5–6, strength 5e-3) stays at 576.4–576.7. The weakest significant ones seen are
+    /// about 10⁻³ (a cylinder's modes 1–2 at n = 30, strength 9e-4). 0 restores the
+    /// first coalescence of any strength.
+    pub min_strength: f64,
     /// Also verify β_cr on the full-order system without modal truncation (small meshes).
     pub full_order_check: bool,
     /// Eigen-solver knobs for the natural modes.
@@ -152,6 +165,7 @@ impl Default for FlutterOptions {
             refine_tolerance: 1e-6,
             trusted_fraction: 2.0 / 3.0,
             strong_threshold: 0.01,
+            min_strength: 1e-4,
             full_order_check: false,
             eigen: EigenOptions::default(),
         }
@@ -195,6 +209,14 @@ impl FlutterOptions {
         let t = self.strong_threshold;
         if !(t.is_finite() && t >= 0.0) {
             return Err(Error::invalid("flutter.strong_threshold", t, ">= 0"));
+        }
+        let m = self.min_strength;
+        if !(m.is_finite() && m >= 0.0 && m <= t) {
+            return Err(Error::invalid(
+                "flutter.min_strength",
+                m,
+                format!("in [0, flutter.strong_threshold = {t}]"),
+            ));
         }
         Ok(())
     }

@@ -117,7 +117,8 @@ pub struct FlutterInfo {
 /// The flutter boundary and everything around it.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct FlutterResult {
-    /// First coalescence β (the seed's β_cr), none below the search limit.
+    /// First coalescence β (the seed's β_cr) at least `min_strength` strong, none below
+    /// the search limit; weaker ones below it are in `coalescences`.
     pub beta_cr: Option<f64>,
     /// Frequency at β_cr, rad/s.
     pub omega_cr: Option<f64>,
@@ -157,6 +158,11 @@ pub(super) fn mode_counts(opts: &FlutterOptions, available: usize) -> Vec<usize>
     v
 }
 
+/// The headline coalescence: the first at least `min_strength` strong.
+fn headline<'a>(found: &'a [Coalescence], opts: &FlutterOptions) -> Option<&'a Coalescence> {
+    found.iter().find(|c| c.strength >= opts.min_strength)
+}
+
 /// Branches trusted in a basis of n modes (at least 2).
 fn trusted(opts: &FlutterOptions, n: usize) -> usize {
     ((opts.trusted_fraction * n as f64).ceil() as usize).clamp(2.min(n), n)
@@ -168,11 +174,13 @@ fn sub(m: &Mat<f64>, n: usize) -> Mat<f64> {
 
 /// The mode-count loop has converged when β_cr of the last count agrees within
 /// `tol` with each of the two counts before it (a span of ≈ 2.25× in modes): one
-/// agreeing step can be a plateau of a truncated family.
+/// agreeing step can be a plateau of a truncated family. Finding no flutter never
+/// agrees: a small basis can lack the partner of the first coalescence (a wide plate's
+/// second streamwise mode lies above a dozen spanwise ones), so "none" is only the
+/// answer of the largest count.
 fn agree(history: &[ModeCountStep], tol: f64) -> bool {
     let close = |a: Option<f64>, b: Option<f64>| match (a, b) {
         (Some(p), Some(c)) => ((c - p) / c).abs() <= tol,
-        (None, None) => true,
         _ => false,
     };
     match history {
@@ -223,11 +231,14 @@ pub(super) fn count_loop(
 ) -> Result<CountLoop> {
     let nk = red.len();
     let beta_max = search_limit(red, opts)?;
+    let first_onset = Stop::FirstOnset {
+        min_strength: opts.min_strength,
+    };
     let search = |n: usize| CoalescenceSearch {
         beta_max,
         refine_tolerance: opts.refine_tolerance,
         record_loci: true,
-        stop: Stop::FirstOnset,
+        stop: first_onset,
         trusted: trusted(opts, n),
     };
     let fixed = opts.modes.is_some();
@@ -247,11 +258,11 @@ pub(super) fn count_loop(
     let mut converged = fixed;
     for &n in &counts {
         let mut march = March::new(&red.modes.omega2[..n], sub(&red.ka, n).as_ref(), &search(n));
-        march.run(Stop::FirstOnset)?;
+        march.run(first_onset)?;
         if !rerun {
             history.push(ModeCountStep {
                 modes: n,
-                beta_cr: march.found().first().map(|c| c.beta_onset),
+                beta_cr: headline(march.found(), opts).map(|c| c.beta_onset),
             });
         }
         chosen = Some((n, march));
@@ -319,7 +330,7 @@ pub(super) fn finish(
             red.modes.kept[c.modes0.1] + 1,
         );
     }
-    let first = found.first().cloned();
+    let first = headline(&found, opts).cloned();
     let first_strong = found
         .iter()
         .find(|c| c.strength >= opts.strong_threshold)
