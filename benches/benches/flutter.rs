@@ -9,17 +9,21 @@
 //! `flutter_parts` splits the 6 × 6 plate's search on the 48-mode basis it converges
 //! with: natural modes (sparse and dense path), the modal reduction, one coalescence
 //! march to the first onset, one 48 × 48 nonsymmetric eigenvalue solve (the march's
-//! unit of work), and `flutter_with_modes` with the basis fixed to 48.
+//! unit of work; faer's `eigenvalues` and aeroshell's eigenvalues-only QR), and
+//! `flutter_with_modes` with the basis fixed to 48. Before it, a plain timing loop
+//! (min of 20 runs) prints both kernels on the 27, 60 and 120-mode reduced matrices.
 
 #[path = "common/mod.rs"]
 mod common;
 
 use aeroshell::Model;
+use aeroshell::eigen::nonsymmetric::{NonsymmetricWork, eigenvalues_into};
 use aeroshell::eigen::{EigenMethod, EigenOptions};
 use aeroshell::flutter::{CoalescenceSearch, Flow, FlutterOptions, Reduced, Stop, coalescences};
 use criterion::{Criterion, criterion_group};
 use faer::{Mat, c64};
 use std::hint::black_box;
+use std::time::Instant;
 
 /// A named model builder.
 type Builder = (&'static str, fn() -> Model);
@@ -101,6 +105,15 @@ fn bench(c: &mut Criterion) {
             v
         })
     });
+    let mut work = NonsymmetricWork::new();
+    let mut lam = Vec::new();
+    g.bench_function("eigenvalues48_hqr", |b| {
+        b.iter(|| {
+            eigenvalues_into(black_box(&a).as_ref(), &mut work, &mut lam).expect("eig");
+            lam.len()
+        })
+    });
+    kernel_sizes(&model, &flow, beta_cr);
     let fixed = FlutterOptions {
         modes: Some(n),
         ..opts
@@ -113,6 +126,47 @@ fn bench(c: &mut Criterion) {
         })
     });
     g.finish();
+}
+
+/// Min over 20 runs (of `reps` calls each) of the time per call, ms.
+fn min_time(reps: usize, mut f: impl FnMut()) -> f64 {
+    (0..20)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..reps {
+                f();
+            }
+            t.elapsed().as_secs_f64() * 1e3 / reps as f64
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// faer `eigenvalues` against the eigenvalues-only QR on Ω² + β K̄a of the plate's
+/// leading 27, 60 and 120 modes at β (the first onset of the 48-mode basis).
+fn kernel_sizes(model: &Model, flow: &Flow, beta: f64) {
+    let (modes, _) = model.modes(120, &EigenOptions::default()).expect("modes");
+    let red = Reduced::new(model, &modes, flow).expect("reduce");
+    let mut work = NonsymmetricWork::new();
+    let mut lam = Vec::new();
+    for n in [27, 60, 120] {
+        let a = Mat::from_fn(n, n, |i, j| {
+            beta * red.ka[(i, j)] + if i == j { red.modes.omega2[i] } else { 0.0 }
+        });
+        let reps = (20_000 / (n * n)).max(1);
+        let faer = min_time(reps, || {
+            let v: Vec<c64> = black_box(&a).eigenvalues().expect("eig");
+            black_box(v);
+        });
+        let ours = min_time(reps, || {
+            eigenvalues_into(black_box(&a).as_ref(), &mut work, &mut lam).expect("eig");
+        });
+        let complex = lam.iter().filter(|z| z.im != 0.0).count();
+        eprintln!(
+            "eigenvalues n = {n:3} ({complex} complex): faer {faer:.4} ms, hqr {ours:.4} ms, \
+             ratio {:.2}",
+            faer / ours
+        );
+    }
 }
 
 criterion_group! { name = benches; config = common::short(3); targets = bench }

@@ -8,6 +8,7 @@
 mod block;
 mod dense;
 mod lanczos;
+pub mod nonsymmetric;
 mod ritz;
 mod shift_invert;
 

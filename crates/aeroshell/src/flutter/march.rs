@@ -15,8 +15,9 @@
 
 use super::result::{Coalescence, Loci};
 use super::tracking::match_branches;
-use crate::error::{Error, Result};
-use faer::{Mat, MatRef, c64};
+use crate::eigen::nonsymmetric::{NonsymmetricWork, eigenvalues_into};
+use crate::error::Result;
+use faer::{Mat, MatMut, MatRef, c64};
 
 /// Knobs of one search.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,11 +69,28 @@ impl Stop {
 /// Eigenvalues ω² of Ω² + β K̄a.
 pub(crate) fn eigenvalues(omega2: &[f64], ka: MatRef<'_, f64>, beta: f64) -> Result<Vec<c64>> {
     let n = omega2.len();
-    let a = Mat::from_fn(n, n, |i, j| {
-        beta * ka[(i, j)] + if i == j { omega2[i] } else { 0.0 }
-    });
-    a.eigenvalues()
-        .map_err(|e| Error::linalg("reduced flutter eigenproblem", e))
+    let mut a = Mat::zeros(n, n);
+    solve_into(omega2, ka, beta, a.as_mut(), &mut NonsymmetricWork::new())
+}
+
+/// Eigenvalues ω² of Ω² + β K̄a, the matrix formed in `a` (n × n) and solved in
+/// `work` by the eigenvalues-only QR of [`crate::eigen::nonsymmetric`].
+fn solve_into(
+    omega2: &[f64],
+    ka: MatRef<'_, f64>,
+    beta: f64,
+    mut a: MatMut<'_, f64>,
+    work: &mut NonsymmetricWork,
+) -> Result<Vec<c64>> {
+    for (j, &w) in omega2.iter().enumerate() {
+        for i in 0..omega2.len() {
+            a[(i, j)] = beta * ka[(i, j)];
+        }
+        a[(j, j)] += w;
+    }
+    let mut lam = Vec::with_capacity(omega2.len());
+    eigenvalues_into(a.as_ref(), work, &mut lam)?;
+    Ok(lam)
 }
 
 /// The threshold on |Im λ| above which a branch is complex: 10⁻⁷ of the largest |λ|
@@ -191,6 +209,10 @@ pub struct March {
     loci: Loci,
     solves: usize,
     last_step: f64,
+    /// Buffer for Ω² + β K̄a.
+    a: Mat<f64>,
+    /// Workspace of the eigenvalue solves.
+    work: NonsymmetricWork,
 }
 
 impl March {
@@ -215,6 +237,8 @@ impl March {
             loci,
             solves: 0,
             last_step: 0.0,
+            a: Mat::zeros(n, n),
+            work: NonsymmetricWork::new(),
         }
     }
 
@@ -240,7 +264,13 @@ impl March {
 
     fn eigenvalues(&mut self, beta: f64) -> Result<Vec<c64>> {
         self.solves += 1;
-        eigenvalues(&self.omega2, self.ka.as_ref(), beta)
+        solve_into(
+            &self.omega2,
+            self.ka.as_ref(),
+            beta,
+            self.a.as_mut(),
+            &mut self.work,
+        )
     }
 
     /// Marches on until `stop` (given what has been found so far) or the limit.
@@ -294,7 +324,15 @@ impl March {
             if r.event.onset {
                 let omega = r.lam_hi[a].re.max(0.0).sqrt();
                 let mut c = Coalescence::opened((a, b), r.hi, omega);
-                c.strength = strength(&self.omega2, self.ka.as_ref(), &c)?;
+                c.strength = strength(&c, |b| {
+                    solve_into(
+                        &self.omega2,
+                        self.ka.as_ref(),
+                        b,
+                        self.a.as_mut(),
+                        &mut self.work,
+                    )
+                })?;
                 self.solves += 1;
                 self.found.push(c);
                 self.open.push(self.found.len() - 1);
@@ -446,11 +484,12 @@ fn pairs(idx: &[usize], lam: &[c64]) -> Vec<(usize, usize)> {
     out
 }
 
-/// Growth rate over frequency, |Im √λ| / Re √λ, just past onset (1 % in β).
-fn strength(omega2: &[f64], ka: MatRef<'_, f64>, c: &Coalescence) -> Result<f64> {
+/// Growth rate over frequency, |Im √λ| / Re √λ, just past onset (1 % in β), with
+/// `eig(β)` the eigenvalues of Ω² + β K̄a.
+fn strength(c: &Coalescence, mut eig: impl FnMut(f64) -> Result<Vec<c64>>) -> Result<f64> {
     let b = c.beta_onset * 1.01;
     let target = c64::new(c.omega * c.omega, 0.0);
-    let lam = eigenvalues(omega2, ka, b)?;
+    let lam = eig(b)?;
     let z = lam
         .iter()
         .filter(|z| z.im.abs() > 0.0)
