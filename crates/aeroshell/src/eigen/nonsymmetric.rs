@@ -199,13 +199,24 @@ fn dot(x: &[f64], y: &[f64]) -> f64 {
 
 /// The Householder reflector P = I − τ v vᵀ (v₀ = 1) with P x = β e₀: on return
 /// x[1..] holds v[1..]; gives (β, τ). τ = 0 (P = I) when x[1..] is already zero.
+/// β = −sign(x₀) ‖x‖ (the sign that avoids cancellation in x₀ − β).
 fn reflector(x: &mut [f64]) -> (f64, f64) {
     let alpha = x[0];
-    let xnorm = norm2(&x[1..]);
-    if xnorm == 0.0 {
+    let tail = dot(&x[1..], &x[1..]);
+    // Plain sums of squares unless they could have under- or overflowed (then the
+    // scaled norm): the QR sweep calls this at every bulge step, libm hypot is slow.
+    let norm = if tail == 0.0 {
         return (alpha, 0.0);
-    }
-    let beta = -hypot(alpha, xnorm).copysign(alpha);
+    } else if tail > 1e-280 && tail < 1e280 && alpha.abs() < 1e140 {
+        (alpha * alpha + tail).sqrt()
+    } else {
+        let xnorm = norm2(&x[1..]);
+        if xnorm == 0.0 {
+            return (alpha, 0.0);
+        }
+        alpha.hypot(xnorm)
+    };
+    let beta = -norm.copysign(alpha);
     let tau = (beta - alpha) / beta;
     let scal = 1.0 / (alpha - beta);
     for t in &mut x[1..] {
@@ -239,8 +250,24 @@ fn hessenberg(h: &mut [f64], n: usize, v: &mut [f64], w: &mut [f64]) {
             row[k] = if t == 0 { beta } else { 0.0 };
         }
         // Left: rows k+1.., columns k+1..: H ← H − τ v (vᵀ H).
+        // w = vᵀ H, four rows per pass over w.
         w.fill(0.0);
-        for (row, &vt) in h[(k + 1) * n..].chunks_exact(n).zip(v.iter()) {
+        let rows = &h[(k + 1) * n..];
+        let quads = rows.chunks_exact(4 * n);
+        let rest = quads.remainder();
+        for (q, vq) in quads.zip(v.chunks_exact(4)) {
+            let (r0, r1, r2, r3) = (
+                &q[k + 1..n],
+                &q[n + k + 1..2 * n],
+                &q[2 * n + k + 1..3 * n],
+                &q[3 * n + k + 1..4 * n],
+            );
+            let (a, b, c, d) = (vq[0], vq[1], vq[2], vq[3]);
+            for ((((wj, &x0), &x1), &x2), &x3) in w.iter_mut().zip(r0).zip(r1).zip(r2).zip(r3) {
+                *wj += (a * x0 + b * x1) + (c * x2 + d * x3);
+            }
+        }
+        for (row, &vt) in rest.chunks_exact(n).zip(&v[m - m % 4..]) {
             for (wj, &x) in w.iter_mut().zip(&row[k + 1..]) {
                 *wj += vt * x;
             }
