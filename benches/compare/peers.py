@@ -6,7 +6,9 @@ the piston-theory matrix ``calc_kA``) and ``pyfe3d`` (Quad4 FSDT shell elements 
 ``update_KA_beta``). Neither ships a flutter *search*, only the matrices, so the same
 search is put on top of each: the lowest natural modes, the modal reduction
 Ω² + β Φᵀ KA Φ, a β march and bisection (to 1e-6) for the first coalescence of two of
-the lowest 2/3 of the modes. aeroshell runs its own ``model.flutter()``.
+the lowest 2/3 of the modes. aeroshell runs its own ``model.flutter()``, twice: the full
+search (``aeroshell``: mode count raised until converged) and on a fixed basis of 30
+modes like the peers (``aeroshell-30``: ``model.flutter(modes=30)``).
 
 Cases (a = b = 10, h = 0.1, flow along x, μ = 0):
   (a) simply supported isotropic square plate, λ_cr = β a³/D = 512.6 (Dowell);
@@ -156,7 +158,10 @@ def lowest_modes(k, m, count):
 
 
 # -- aeroshell -------------------------------------------------------------------------
-def run_aeroshell(case: dict, levels):
+def run_aeroshell(case: dict, levels, modes: int | None = None):
+    """aeroshell's ``model.flutter()``: with ``modes=None`` the full search (mode count
+    raised until three counts agree within 0.1 %); with ``modes=30`` one fixed basis, the
+    same work as the peers' search."""
     import aeroshell as ae
 
     if case["lam"] == "iso":
@@ -167,7 +172,7 @@ def run_aeroshell(case: dict, levels):
     for n in levels:
         t = time.perf_counter()
         model = ae.Model(ae.Plate(A, A), lam, bc, nx=n, ny=n)
-        r = model.flutter()
+        r = model.flutter(modes=modes)
         dt = time.perf_counter() - t
         value = r.lambda_cr if case["quantity"] == "lambda" else r.beta_star_cr
         # aeroshell's λ uses D of the first ply's material, = the isotropic D here.
@@ -299,10 +304,16 @@ def guarded(run, case, levels):
 
 LEVELS = {
     "aeroshell": [2, 3, 4, 6, 8],
+    "aeroshell-30": [2, 3, 4, 6, 8],
     "panels": [6, 8, 10, 12, 15],
     "pyfe3d": [10, 20, 30, 40, 60],
 }
-RUNNERS = {"aeroshell": run_aeroshell, "panels": run_panels, "pyfe3d": run_pyfe3d}
+RUNNERS = {
+    "aeroshell": run_aeroshell,
+    "aeroshell-30": lambda case, levels: run_aeroshell(case, levels, modes=30),
+    "panels": run_panels,
+    "pyfe3d": run_pyfe3d,
+}
 
 
 def main() -> int:
@@ -321,7 +332,7 @@ def main() -> int:
     available = {}
     for name in RUNNERS:
         try:
-            __import__("aeroshell" if name == "aeroshell" else name)
+            __import__("aeroshell" if name.startswith("aeroshell") else name)
             available[name] = None
         except Exception as e:  # noqa: BLE001
             available[name] = f"not importable: {type(e).__name__}: {e}"
@@ -330,7 +341,7 @@ def main() -> int:
     print(f"python {platform.python_version()}, {os.cpu_count()} CPUs, BLAS threads {os.environ.get('OPENBLAS_NUM_THREADS', '?')}")
     for name in RUNNERS:
         if available[name] is None:
-            mod = __import__("aeroshell" if name == "aeroshell" else name)
+            mod = __import__("aeroshell" if name.startswith("aeroshell") else name)
             print(f"  {name} {getattr(mod, '__version__', '?')}")
         else:
             print(f"  {name}: {available[name]}")
