@@ -1,6 +1,7 @@
-//! Lowest 20 natural modes of clamped [(0/90)2]s plates, `eigen::modes` on the dense path
-//! (Cholesky reduction + symmetric QR; only up to ~1500 DOFs) and the sparse path
-//! (shift-invert block Lanczos over a sparse Cholesky), sequential (`Par::Seq`, the default).
+//! Lowest 20 natural modes of clamped [(0/90)2]s plates, `eigen::modes` on the dense
+//! path (shift-invert reduction, tridiagonalisation, inverse iteration; only up to ~1500
+//! DOFs) and the sparse path (shift-invert block Lanczos over a sparse Cholesky),
+//! sequential (`Par::Seq`, the default); and 120 modes of the 6 × 6 plate on both paths.
 
 #[path = "common/mod.rs"]
 mod common;
@@ -48,5 +49,30 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group! { name = benches; config = common::short(3); targets = bench }
+/// Many modes of a small model, as the flutter searches want them: 120 modes of the
+/// 6 × 6 plate (388 DOFs), where `Auto` takes the dense path (count ≥ n² / 5000).
+fn many(c: &mut Criterion) {
+    let mut g = c.benchmark_group("eigen120");
+    g.sample_size(10)
+        .sampling_mode(SamplingMode::Flat)
+        .measurement_time(Duration::from_secs(3));
+    let model = common::clamped_plate(6);
+    let (k, m) = (model.stiffness(), model.mass());
+    let label = format!("6x6/{}dof", model.dofs());
+    for (name, method) in [
+        ("dense", EigenMethod::Dense),
+        ("sparse", EigenMethod::Sparse),
+    ] {
+        let opts = EigenOptions {
+            method,
+            ..Default::default()
+        };
+        g.bench_function(BenchmarkId::new(name, &label), |b| {
+            b.iter(|| modes(black_box(k), black_box(m), 120, &opts).expect("modes"))
+        });
+    }
+    g.finish();
+}
+
+criterion_group! { name = benches; config = common::short(3); targets = bench, many }
 criterion_main!(benches);

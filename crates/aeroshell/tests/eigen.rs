@@ -159,3 +159,132 @@ fn tiny_models_on_every_path() {
         }
     }
 }
+
+/// The 1 × 10 simply supported cylinder strip of the flutter studies (n = 16
+/// circumferential half-waves, steel, h = 0.04; 124 DOFs): a stiffly graded spectrum.
+fn strip_1x10() -> Model {
+    use aeroshell::{CircumferentialModel, Geometry, ModelOptions};
+    let o = ModelOptions {
+        nx: Some(10),
+        ny: Some(1),
+        n: Some(16),
+        circumferential: CircumferentialModel::SymmetricStrip,
+        ..Default::default()
+    };
+    Model::new(
+        Geometry::Cylinder {
+            length: 40.0,
+            radius: 20.0,
+        },
+        Laminate::single(steel(), 0.04).unwrap(),
+        aeroshell::mesh::Boundary::all(EdgeCondition::SimplySupported),
+        o,
+    )
+    .unwrap()
+}
+
+/// Regression: 120 modes of the 6 × 6 clamped cross-ply plate (388 DOFs) on the
+/// dense path reached only 2.2e-6 (faer's divide and conquer, taken above 128, lost
+/// digits); every pair must now have a relative residual ≤ 1e-8, and the modes stay
+/// M-orthonormal and agree with the Lanczos.
+#[test]
+fn dense_path_residuals_of_all_120_plate_pairs() {
+    let model = square_plate(cross_ply(), EdgeCondition::Clamped, 6);
+    let (d, info) = model
+        .modes(
+            120,
+            &EigenOptions {
+                method: EigenMethod::Dense,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+    assert!(info.max_residual <= 1e-8, "{:e}", info.max_residual);
+    assert!(orthonormality_error(&model, &d) < 1e-10);
+    let s = solve(&model, 120, EigenMethod::Sparse, Par::Seq);
+    for (a, b) in d.omega2.iter().zip(&s.omega2) {
+        assert!(rel(*a, *b) < 1e-9, "dense {a} sparse {b}");
+    }
+}
+
+/// The graded strip: dense and sparse agree to 1e-9 in ω² at 54 and 120 of 124 modes
+/// (its one zero-frequency mode aside), every pair of both within 1e-8.
+#[test]
+fn strip_dense_and_sparse_agree() {
+    let model = strip_1x10();
+    assert_eq!(model.dofs(), 124);
+    for count in [54, 120] {
+        let run = |method| {
+            model
+                .modes(
+                    count,
+                    &EigenOptions {
+                        method,
+                        ..Default::default()
+                    },
+                )
+                .unwrap()
+        };
+        let (d, di) = run(EigenMethod::Dense);
+        let (s, si) = run(EigenMethod::Sparse);
+        assert!(
+            di.max_residual <= 1e-8,
+            "{count}: dense {:e}",
+            di.max_residual
+        );
+        assert!(
+            si.max_residual <= 1e-8,
+            "{count}: sparse {:e}",
+            si.max_residual
+        );
+        assert!(orthonormality_error(&model, &d) < 1e-10);
+        // the strip's rigid-body mode: ω² at round-off level on both paths
+        let top = s.omega2[count - 1];
+        for (a, b) in d.omega2.iter().zip(&s.omega2) {
+            if a.abs().max(b.abs()) < 1e-9 * top {
+                continue;
+            }
+            assert!(rel(*a, *b) < 1e-9, "{count}: dense {a} sparse {b}");
+        }
+        assert!(d.omega2.iter().filter(|w| w.abs() < 1e-9 * top).count() <= 1);
+    }
+}
+
+/// `Auto` goes by the count as well as the size: 388 DOFs are solved densely for 120
+/// modes (count ≥ n² / 5000) and by the Lanczos for 12; up to `dense_limit` always
+/// densely.
+#[test]
+fn auto_chooses_dense_for_many_modes() {
+    let plate = square_plate(cross_ply(), EdgeCondition::Clamped, 6);
+    assert_eq!(plate.dofs(), 388);
+    let method = |model: &Model, count| {
+        model
+            .modes(count, &EigenOptions::default())
+            .unwrap()
+            .1
+            .method
+    };
+    assert_eq!(method(&plate, 120), EigenMethod::Dense);
+    assert_eq!(method(&plate, 12), EigenMethod::Sparse);
+    assert_eq!(method(&strip_1x10(), 5), EigenMethod::Dense);
+}
+
+/// The dense path gives bitwise the same modes with 1 and 2 threads and `Seq`.
+#[test]
+fn dense_path_is_deterministic_across_threads() {
+    let model = square_plate(cross_ply(), EdgeCondition::Clamped, 6);
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| solve(&model, 60, EigenMethod::Dense, Par::rayon(threads)))
+    };
+    let one = run(1);
+    let two = run(2);
+    let seq = solve(&model, 60, EigenMethod::Dense, Par::Seq);
+    for other in [&two, &seq] {
+        assert_eq!(one.omega2, other.omega2);
+        assert!(one.vectors == other.vectors, "vectors differ");
+    }
+}

@@ -123,16 +123,43 @@ use faer::reborrow::ReborrowMut;
 /// parallelism (faer's high-level `self_adjoint_eigen` follows the process-wide
 /// setting, whose thread count would change the bits): λ ascending, U.
 pub(crate) fn sym_eigen(a: MatRef<'_, f64>, par: Par, what: &str) -> Result<(Vec<f64>, Mat<f64>)> {
+    sym_eigen_with(a, par, what, false)
+}
+
+/// [`sym_eigen`] by implicit QR at every size. faer switches to divide and conquer
+/// above 128, whose eigenvectors lose up to 7 digits on graded spectra (nearly
+/// diagonal projected matrices spanning ω² over 10⁵): the pairs of Rayleigh–Ritz
+/// projections must come from here.
+pub(crate) fn sym_eigen_qr(
+    a: MatRef<'_, f64>,
+    par: Par,
+    what: &str,
+) -> Result<(Vec<f64>, Mat<f64>)> {
+    sym_eigen_with(a, par, what, true)
+}
+
+fn sym_eigen_with(
+    a: MatRef<'_, f64>,
+    par: Par,
+    what: &str,
+    qr: bool,
+) -> Result<(Vec<f64>, Mat<f64>)> {
+    use faer::Auto;
     use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::evd::SelfAdjointEvdParams;
     use faer::linalg::evd::{ComputeEigenvectors, self_adjoint_evd, self_adjoint_evd_scratch};
     let n = a.nrows();
     let mut s = faer::diag::Diag::<f64>::zeros(n);
     let mut u = Mat::<f64>::zeros(n, n);
+    let mut params = <SelfAdjointEvdParams as Auto<f64>>::auto();
+    if qr {
+        params.recursion_threshold = usize::MAX;
+    }
     let mut mem = MemBuffer::new(self_adjoint_evd_scratch::<f64>(
         n,
         ComputeEigenvectors::Yes,
         par,
-        Default::default(),
+        params.into(),
     ));
     self_adjoint_evd(
         a,
@@ -140,7 +167,7 @@ pub(crate) fn sym_eigen(a: MatRef<'_, f64>, par: Par, what: &str) -> Result<(Vec
         Some(u.as_mut()),
         par,
         MemStack::new(&mut mem),
-        Default::default(),
+        params.into(),
     )
     .map_err(|e| Error::linalg(what, e))?;
     Ok(((0..n).map(|i| s[i]).collect(), u))

@@ -4,18 +4,28 @@
 //! Reducing by the Cholesky factor of M instead loses the lowest modes to the
 //! ill-conditioning of a Hermite mass matrix; here they are the largest θ and come out
 //! with full relative accuracy.
+//!
+//! Only the wanted vectors are computed: C = Q T Qᵀ (Householder tridiagonalisation),
+//! all θ of T by implicit QR without vectors (O(n²)), the wanted eigenvectors of T by
+//! inverse iteration (O(n) each), and only those are transformed back, y = Q v. A
+//! full eigen-decomposition would spend most of its time on the n − count vectors
+//! nobody asked for (and faer's divide and conquer, which it takes above 128, loses
+//! 7 digits on these graded spectra: residuals 4e-5 instead of 1e-12 for 120 modes
+//! of a 388-DOF plate).
 
-use super::block::{cholesky_lower, sym_eigen};
-use super::{Modes, ritz::rayleigh_ritz};
-use crate::error::Result;
+use super::block::{cholesky_lower, gram, mul, prod};
+use super::{Modes, ritz::rayleigh_ritz_par};
+use crate::error::{Error, Result};
+use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::matmul::matmul;
 use faer::linalg::triangular_solve::{
     solve_lower_triangular_in_place, solve_upper_triangular_in_place,
 };
-use faer::{Accum, Mat, Par};
+use faer::{Accum, Conj, Mat, MatRef, Par};
 
 /// The lowest `count` pairs of dense symmetric K, M with K − σM positive definite.
-/// The caller scales K and M (Jacobi) first.
+/// The caller scales K and M (Jacobi) first. With zero modes present σ may be moved
+/// to −ω²_low / 10 (see `dense_modes_with`).
 pub fn dense_modes(
     k: &Mat<f64>,
     m: &Mat<f64>,
@@ -23,48 +33,416 @@ pub fn dense_modes(
     shift: f64,
     par: Par,
 ) -> Result<Modes> {
-    let n = k.nrows();
     let times = |a: &Mat<f64>, x: &Mat<f64>| {
         let mut y = Mat::<f64>::zeros(a.nrows(), x.ncols());
         matmul(y.as_mut(), Accum::Replace, a, x, 1.0, par);
         y
     };
-    let a = Mat::from_fn(n, n, |i, j| k[(i, j)] - shift * m[(i, j)]);
-    let l = cholesky_lower(
-        a.as_ref(),
+    dense_modes_with(
+        k.as_ref(),
+        m.as_ref(),
+        count,
+        shift,
         par,
-        "dense Cholesky of K - sigma M (is the structure constrained?)",
-    )?;
-    let l = l.as_ref();
-    let mut c = m.clone();
-    solve_lower_triangular_in_place(l, c.as_mut(), par);
-    let mut c = c.transpose().to_owned();
-    solve_lower_triangular_in_place(l, c.as_mut(), par);
-    let c = Mat::from_fn(n, n, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
-    let (_, u) = sym_eigen(c.as_ref(), par, "dense symmetric eigensolve")?;
-    // θ ascending: the wanted pairs are the last ones, largest θ first. Take a few
-    // more, refine by one block inverse iteration and a Rayleigh–Ritz projection
-    // (the higher modes of a shift-invert reduction lose digits otherwise).
-    let extra = (count + 8).min(n);
-    let mut y = Mat::from_fn(n, extra, |i, j| u[(i, n - 1 - j)]);
-    solve_upper_triangular_in_place(l.transpose(), y.as_mut(), par);
-    // Two inverse-iteration steps, Z = S Y and S Z with S = (K − σM)⁻¹ M, damp the
-    // stiff components that the O(ε θ_max) error of the full eigensolve leaves in the
-    // higher vectors; Rayleigh–Ritz on span(Z, S Z) gives the pairs.
-    let inv = |x: &Mat<f64>| {
-        let mut z = times(m, x);
-        solve_lower_triangular_in_place(l, z.as_mut(), par);
-        solve_upper_triangular_in_place(l.transpose(), z.as_mut(), par);
-        z
+        |x| times(k, x),
+        |x| times(m, x),
+    )
+    .map(|(modes, _)| modes)
+}
+
+/// Residual ‖Kφ − ω²Mφ‖ / ‖Kφ‖ (Jacobi-scaled K, M) above which the pairs are
+/// refined (see [`dense_modes_with`]).
+const REFINE_ABOVE: f64 = 1e-10;
+
+/// [`dense_modes`] with the products by K and M supplied (sparse in [`super::modes`]);
+/// returns the modes and the σ finally used.
+///
+/// The `count` pairs straight from the tridiagonal route have residuals ≈ 1e-12 on
+/// plates. Zero modes spoil them: θ_max = 1/|σ| then dwarfs the elastic θ, which lose
+/// ω²_low / |σ| (≈ 10 digits) of relative accuracy — residuals 1e-7 for the cylinder
+/// strips, which have one; so when a residual exceeds [`REFINE_ABOVE`] and zero modes
+/// are present, K − σM is refactored at σ = −ω²_low / 10, as on the sparse path. If a
+/// residual still exceeds it, one inverse-iteration step Z = (K − σM)⁻¹ M Φ on
+/// count + 8 + count/2 vectors follows (it damps the error component along a stiff
+/// mode j by ω²_i / ω²_j; the guard vectors keep the modes just above the wanted ones
+/// out of the top pairs), then Rayleigh–Ritz on span(Z) in shift-invert form
+/// ([`projected`]). A second step would not help: S² Y loses the stiff columns to
+/// round-off.
+pub(crate) fn dense_modes_with(
+    k: MatRef<'_, f64>,
+    m: MatRef<'_, f64>,
+    count: usize,
+    shift: f64,
+    par: Par,
+    k_times: impl Fn(&Mat<f64>) -> Mat<f64>,
+    m_times: impl Fn(&Mat<f64>) -> Mat<f64>,
+) -> Result<(Modes, f64)> {
+    let n = k.nrows();
+    // K − σM = L Lᵀ, C = L⁻¹ M L⁻ᵀ = Q T Qᵀ
+    let reduce = |shift: f64| -> Result<(Mat<f64>, Tridiagonal)> {
+        let a = Mat::from_fn(n, n, |i, j| {
+            if i >= j {
+                k[(i, j)] - shift * m[(i, j)]
+            } else {
+                0.0
+            }
+        });
+        let l = cholesky_lower(
+            a.as_ref(),
+            par,
+            "dense Cholesky of K - sigma M (is the structure constrained?)",
+        )?;
+        drop(a);
+        let mut c = m.to_owned();
+        solve_lower_triangular_in_place(l.as_ref(), c.as_mut(), par);
+        let mut c = c.transpose().to_owned();
+        solve_lower_triangular_in_place(l.as_ref(), c.as_mut(), par);
+        Ok((l, Tridiagonal::new(c)?))
     };
-    let z = inv(&y);
-    let zz = inv(&z);
-    let basis = Mat::from_fn(n, 2 * extra, |i, j| {
-        if j < extra {
-            z[(i, j)]
-        } else {
-            zz[(i, j - extra)]
+    let mut shift = shift;
+    let mut refactored = false;
+    let (l, tri) = loop {
+        let (l, tri) = reduce(shift)?;
+        let mut y = tri.vectors(count, par);
+        solve_upper_triangular_in_place(l.as_ref().transpose(), y.as_mut(), par);
+        let omega2: Vec<f64> = tri.theta[..count].iter().map(|t| shift + 1.0 / t).collect();
+        let (ky, my) = (k_times(&y), m_times(&y));
+        // the residual measure of `modes` (zero modes against 10⁻³ ω²_max ‖Mφ‖)
+        let wmax = omega2.iter().copied().fold(0.0, f64::max);
+        let worst = (0..count)
+            .map(|j| {
+                let (mut r, mut kn, mut mn) = (0.0, 0.0, 0.0);
+                for i in 0..n {
+                    let d = ky[(i, j)] - omega2[j] * my[(i, j)];
+                    r += d * d;
+                    kn += ky[(i, j)] * ky[(i, j)];
+                    mn += my[(i, j)] * my[(i, j)];
+                }
+                let scale = kn.sqrt().max(1e-3 * wmax * mn.sqrt());
+                if scale > 0.0 { r.sqrt() / scale } else { 0.0 }
+            })
+            .fold(0.0, f64::max);
+        if worst <= REFINE_ABOVE {
+            // φᵀ M φ = yᵀ C y = θ: scale to unit M-norm (measured, not 1/√θ).
+            for j in 0..count {
+                let q: f64 = (0..n).map(|i| y[(i, j)] * my[(i, j)]).sum();
+                let s = 1.0 / q.sqrt();
+                for i in 0..n {
+                    y[(i, j)] *= s;
+                }
+            }
+            return Ok((Modes { omega2, vectors: y }, shift));
         }
-    });
-    rayleigh_ritz(basis, |x| times(k, x), |x| times(m, x), count)
+        // Zero modes (|ω²| < 100 |σ|) make θ_max = 1/|σ| huge beside the elastic θ,
+        // whose relative accuracy ε θ_max / θ_i then drops by ω²_low / |σ| (10 digits
+        // for the default σ; the strips have one): refactor at σ = −ω²_low / 10 as the
+        // sparse path does.
+        let w2 = |t: f64| shift + 1.0 / t;
+        let zeros = tri
+            .theta
+            .iter()
+            .filter(|&&t| w2(t).abs() < 100.0 * shift.abs())
+            .count();
+        if !refactored && zeros > 0 && zeros < n {
+            let low = w2(tri.theta[zeros]);
+            if shift.abs() < 1e-3 * low {
+                shift = -0.1 * low;
+                refactored = true;
+                continue;
+            }
+        }
+        break (l, tri);
+    };
+    let l = l.as_ref();
+    // Z = (K − σM)⁻¹ M Y on count + 8 + count/2 vectors (the guard vectors keep the
+    // components along the modes just above the wanted ones out of the top pairs);
+    // its K Z is measured, not taken as M Y + σ M Z (the solve's round-off would
+    // enter the projection).
+    let extra = (count + 8 + count / 2).min(n);
+    let mut z = tri.vectors(extra, par);
+    solve_upper_triangular_in_place(l.transpose(), z.as_mut(), par);
+    z = m_times(&z);
+    solve_lower_triangular_in_place(l, z.as_mut(), par);
+    solve_upper_triangular_in_place(l.transpose(), z.as_mut(), par);
+    let (mz, kz) = (m_times(&z), k_times(&z));
+    let modes = match projected(&z, &mz, &kz, shift, count)? {
+        Some(modes) => modes,
+        None => rayleigh_ritz_par(z, mz, kz, &k_times, &m_times, count, Par::Seq)?,
+    };
+    Ok((modes, shift))
+}
+
+/// Rayleigh–Ritz on span(Z) in shift-invert form, as the dense path itself:
+/// with D = diag(H)^(−1/2) for H = Zᵀ (K − σM) Z and G = Zᵀ M Z, D H D = R Rᵀ,
+/// C = R⁻¹ D G D R⁻ᵀ, C v = θ v, ω² = σ + 1/θ, φ = Z D R⁻ᵀ v / √θ. D H D is I up to
+/// the small errors of Z, so the reduction is well conditioned, and the wanted pairs
+/// are the largest θ (full relative accuracy, unlike the lowest ω² of a
+/// Zᵀ K Z reduction). `None` when D H D is not numerically definite.
+fn projected(
+    z: &Mat<f64>,
+    mz: &Mat<f64>,
+    kz: &Mat<f64>,
+    shift: f64,
+    count: usize,
+) -> Result<Option<Modes>> {
+    let p = z.ncols();
+    let mut az = kz.clone();
+    az -= shift * mz;
+    let h = gram(z.as_ref(), az.as_ref(), Par::Seq);
+    let g = gram(z.as_ref(), mz.as_ref(), Par::Seq);
+    let d: Vec<f64> = (0..p).map(|j| 1.0 / h[(j, j)].sqrt()).collect();
+    if !d.iter().all(|x| x.is_finite()) {
+        return Ok(None);
+    }
+    let hs = Mat::from_fn(p, p, |i, j| 0.5 * d[i] * d[j] * (h[(i, j)] + h[(j, i)]));
+    let gs = Mat::from_fn(p, p, |i, j| 0.5 * d[i] * d[j] * (g[(i, j)] + g[(j, i)]));
+    let Ok(r) = cholesky_lower(hs.as_ref(), Par::Seq, "projected K - sigma M") else {
+        return Ok(None);
+    };
+    let mut c = gs.clone();
+    solve_lower_triangular_in_place(r.as_ref(), c.as_mut(), Par::Seq);
+    let mut c = c.transpose().to_owned();
+    solve_lower_triangular_in_place(r.as_ref(), c.as_mut(), Par::Seq);
+    let (theta, mut v) = top_eigen(c, count, Par::Seq)?;
+    solve_upper_triangular_in_place(r.as_ref().transpose(), v.as_mut(), Par::Seq);
+    for j in 0..count {
+        for i in 0..p {
+            v[(i, j)] *= d[i];
+        }
+    }
+    // unit M-norm from the small matrices: xᵀ G x
+    let gv = mul(g.as_ref(), v.as_ref());
+    for j in 0..count {
+        let q: f64 = (0..p).map(|i| v[(i, j)] * gv[(i, j)]).sum();
+        if q.is_nan() || q <= 0.0 {
+            return Ok(None);
+        }
+        let s = 1.0 / q.sqrt();
+        for i in 0..p {
+            v[(i, j)] *= s;
+        }
+    }
+    Ok(Some(Modes {
+        omega2: theta.iter().map(|t| shift + 1.0 / t).collect(),
+        vectors: prod(z.as_ref(), v.as_ref(), Par::Seq),
+    }))
+}
+
+/// The `count` largest eigenpairs (θ descending, vectors n × count) of the symmetric
+/// matrix `c` (lower triangle read): see [`Tridiagonal`].
+pub(crate) fn top_eigen(c: Mat<f64>, count: usize, par: Par) -> Result<(Vec<f64>, Mat<f64>)> {
+    let t = Tridiagonal::new(c)?;
+    let v = t.vectors(count, par);
+    Ok((t.theta[..count].to_vec(), v))
+}
+
+/// A symmetric matrix reduced to C = Q T Qᵀ (Householder), with all eigenvalues of T
+/// (implicit QR without vectors, O(n²)); eigenvectors on demand for the largest ones
+/// only: inverse iteration on T (O(n) each) and y = Q v.
+struct Tridiagonal {
+    /// T on the diagonal and subdiagonal, the Householder vectors below.
+    c: Mat<f64>,
+    /// Householder block factors.
+    h: Mat<f64>,
+    d: Vec<f64>,
+    e: Vec<f64>,
+    /// Eigenvalues, descending.
+    theta: Vec<f64>,
+}
+
+impl Tridiagonal {
+    fn new(mut c: Mat<f64>) -> Result<Self> {
+        // sequential: faer's parallel tridiagonalisation splits its reductions by the
+        // thread count, which would change the bits
+        let par = Par::Seq;
+        use faer::linalg::evd::{self, tridiag};
+        let n = c.nrows();
+        let bs = faer::linalg::qr::no_pivoting::factor::recommended_block_size::<f64>(n, n);
+        let mut h = Mat::<f64>::zeros(bs, n.saturating_sub(1));
+        if n > 1 {
+            let mut mem = MemBuffer::new(tridiag::tridiag_in_place_scratch::<f64>(
+                n,
+                par,
+                Default::default(),
+            ));
+            tridiag::tridiag_in_place(
+                c.as_mut(),
+                h.as_mut(),
+                par,
+                MemStack::new(&mut mem),
+                Default::default(),
+            );
+        }
+        let d: Vec<f64> = (0..n).map(|i| c[(i, i)]).collect();
+        let e: Vec<f64> = (0..n.saturating_sub(1)).map(|i| c[(i + 1, i)]).collect();
+        let mut dd = faer::diag::Diag::<f64>::zeros(n);
+        let mut ee = faer::diag::Diag::<f64>::zeros(n);
+        for i in 0..n {
+            dd[i] = d[i];
+            if i + 1 < n {
+                ee[i] = e[i];
+            }
+        }
+        let mut s = faer::diag::Diag::<f64>::zeros(n);
+        let mut mem = MemBuffer::new(evd::self_adjoint_evd_scratch::<f64>(
+            n,
+            evd::ComputeEigenvectors::No,
+            par,
+            Default::default(),
+        ));
+        evd::tridiagonal_self_adjoint_evd(
+            dd.as_ref(),
+            ee.as_ref(),
+            s.as_mut(),
+            None,
+            par,
+            MemStack::new(&mut mem),
+            Default::default(),
+        )
+        .map_err(|err| Error::linalg("tridiagonal eigenvalues", err))?;
+        let theta = (0..n).map(|j| s[n - 1 - j]).collect();
+        Ok(Self { c, h, d, e, theta })
+    }
+
+    /// Eigenvectors of C for the `count` largest eigenvalues (n × count).
+    fn vectors(&self, count: usize, par: Par) -> Mat<f64> {
+        use faer::linalg::householder;
+        let n = self.d.len();
+        let mut v = tridiagonal_vectors(&self.d, &self.e, &self.theta[..count]);
+        if n > 1 {
+            let bs = self.h.nrows();
+            let mut mem = MemBuffer::new(
+                householder::apply_block_householder_sequence_on_the_left_in_place_scratch::<f64>(
+                    n - 1,
+                    bs,
+                    count,
+                ),
+            );
+            householder::apply_block_householder_sequence_on_the_left_in_place_with_conj(
+                self.c.as_ref().submatrix(1, 0, n - 1, n - 1),
+                self.h.as_ref(),
+                Conj::No,
+                v.as_mut().subrows_mut(1, n - 1),
+                par,
+                MemStack::new(&mut mem),
+            );
+        }
+        v
+    }
+}
+
+/// Eigenvectors of the symmetric tridiagonal T (diagonal `d`, off-diagonal `e`) for
+/// the eigenvalues `lam` (descending), by inverse iteration as in LAPACK's dstein:
+/// three solves (T − λI) x ← x with partial pivoting from a fixed pseudo-random
+/// start; λ of a (near-)repeated pair nudged apart by 10 ε |λ|, and each iterate
+/// orthogonalised against the earlier vectors of its cluster (relative gap
+/// < 10⁻³), so that repeated frequencies get an orthonormal basis.
+fn tridiagonal_vectors(d: &[f64], e: &[f64], lam: &[f64]) -> Mat<f64> {
+    let n = d.len();
+    let norm = (0..n)
+        .map(|i| {
+            d[i].abs()
+                + if i > 0 { e[i - 1].abs() } else { 0.0 }
+                + e.get(i).map_or(0.0, |x| x.abs())
+        })
+        .fold(0.0, f64::max);
+    let tiny = f64::EPSILON * norm.max(f64::MIN_POSITIVE);
+    let ortol = 1e-6 * norm;
+    let mut v = Mat::<f64>::zeros(n, lam.len());
+    let (mut dg, mut up, mut u2, mut l) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut piv = vec![false; n];
+    let mut x = vec![0.0; n];
+    let mut start = 0; // first vector of the current cluster
+    let mut prev = f64::INFINITY;
+    for (j, &lam0) in lam.iter().enumerate() {
+        let mut lj = lam0;
+        if j > 0 {
+            if (lam[j - 1] - lam0).abs() > ortol {
+                start = j;
+            }
+            let pert = 10.0 * f64::EPSILON * lj.abs().max(tiny);
+            if prev - lj < pert {
+                lj = prev - pert;
+            }
+        }
+        prev = lj;
+        // LU with partial pivoting of T − λI: U has diagonals dg, up, u2.
+        for i in 0..n {
+            dg[i] = d[i] - lj;
+            up[i] = if i + 1 < n { e[i] } else { 0.0 };
+            u2[i] = 0.0;
+        }
+        for i in 0..n - 1 {
+            let sub = e[i];
+            if dg[i].abs() >= sub.abs() {
+                if dg[i] == 0.0 {
+                    dg[i] = tiny;
+                }
+                let mult = sub / dg[i];
+                l[i] = mult;
+                piv[i] = false;
+                dg[i + 1] -= mult * up[i];
+            } else {
+                let mult = dg[i] / sub;
+                l[i] = mult;
+                piv[i] = true;
+                let (a1, a2) = (dg[i + 1], if i + 2 < n { up[i + 1] } else { 0.0 });
+                let b1 = up[i];
+                dg[i] = sub;
+                up[i] = a1;
+                u2[i] = a2;
+                dg[i + 1] = b1 - mult * a1;
+                if i + 2 < n {
+                    up[i + 1] = -mult * a2;
+                }
+            }
+        }
+        if dg[n - 1] == 0.0 {
+            dg[n - 1] = tiny;
+        }
+        for (i, xi) in x.iter_mut().enumerate() {
+            let h = (i.wrapping_mul(2654435761) ^ (j + 17).wrapping_mul(40503))
+                .wrapping_mul(2246822519)
+                % 1_000_003;
+            *xi = h as f64 / 1_000_003.0 - 0.5;
+        }
+        for it in 0..3 {
+            for i in 0..n - 1 {
+                if piv[i] {
+                    x.swap(i, i + 1);
+                }
+                x[i + 1] -= l[i] * x[i];
+            }
+            for i in (0..n).rev() {
+                let mut t = x[i];
+                if i + 1 < n {
+                    t -= up[i] * x[i + 1];
+                }
+                if i + 2 < n {
+                    t -= u2[i] * x[i + 2];
+                }
+                x[i] = t / dg[i];
+            }
+            // Gram–Schmidt against the cluster (classical; none on the first iterate,
+            // which only has to land in the cluster's invariant subspace, twice on the
+            // last), then normalise
+            if j > start && it > 0 {
+                let vc = v.as_ref().subcols(start, j - start);
+                let mut xm = faer::ColMut::from_slice_mut(&mut x);
+                for _ in 0..it {
+                    let c = vc.transpose() * xm.as_ref();
+                    matmul(xm.as_mut(), Accum::Add, vc, c.as_ref(), -1.0, Par::Seq);
+                }
+            }
+            let nrm = x.iter().map(|t| t * t).sum::<f64>().sqrt();
+            let inv = if nrm > 0.0 { 1.0 / nrm } else { 0.0 };
+            for xi in x.iter_mut() {
+                *xi *= inv;
+            }
+        }
+        for (i, &xi) in x.iter().enumerate() {
+            v[(i, j)] = xi;
+        }
+    }
+    v
 }

@@ -12,6 +12,7 @@
 
 use super::ShiftInvert;
 use super::block::{add_prod, gram, mul, prod, solve_block, sym_eigen, sym_times};
+use super::dense::top_eigen;
 use crate::error::Result;
 use faer::sparse::SparseColMat;
 use faer::{Mat, MatMut, MatRef, Par};
@@ -219,7 +220,7 @@ pub(crate) fn block_lanczos(
         let grow = (room - e).min(bsize);
         let check = e >= next_check || grow == 0 || qn.ncols() == 0;
         if check {
-            let (conv, worst, _) = convergence(&basis.t, &last_b, last_off, need, tol)?;
+            let (conv, worst, _) = convergence(&basis.t, &last_b, last_off, need, need, tol)?;
             if conv >= need.min(e) || grow == 0 {
                 break;
             }
@@ -291,9 +292,8 @@ pub(crate) fn block_lanczos(
     }
     let e = basis.dim();
     let t = basis.t.as_ref().submatrix(0, 0, e, e).to_owned();
-    let (conv, _, (_, u)) = convergence(&t, &last_b, last_off, need, tol)?;
     let count = nev.min(e);
-    let s = Mat::from_fn(e, count, |i, k| u[(i, e - 1 - k)]);
+    let (conv, _, s) = convergence(&t, &last_b, last_off, need, count, tol)?;
     let (vectors, m_vectors) = basis.combine(s.as_ref(), op.par);
     Ok(LanczosOutput {
         vectors,
@@ -302,26 +302,27 @@ pub(crate) fn block_lanczos(
     })
 }
 
-/// Eigenvalues (ascending) and eigenvectors of a symmetric matrix.
-type Eigen = (Vec<f64>, Mat<f64>);
-
 /// How many of the `nev` largest Ritz values of T (the leading block of the basis)
 /// have converged, ‖B s_last‖ ≤ tol·θ, the largest ‖B s_last‖ / θ among them, and
-/// the eigen-decomposition of T.
+/// the eigenvectors of T for its `want` (≥ `nev`) largest eigenvalues, largest first.
+/// Only those vectors are computed (tridiagonalisation, inverse iteration); faer's
+/// full decomposition would take divide and conquer above 128, whose vectors lose
+/// digits on these graded spectra.
 fn convergence(
     t: &Mat<f64>,
     b: &Mat<f64>,
     last_off: usize,
     nev: usize,
+    want: usize,
     tol: f64,
-) -> Result<(usize, f64, Eigen)> {
+) -> Result<(usize, f64, Mat<f64>)> {
     let e = t.nrows();
     let ts = Mat::from_fn(e, e, |i, j| 0.5 * (t[(i, j)] + t[(j, i)]));
-    let (lam, u) = sym_eigen(ts.as_ref(), Par::Seq, "Lanczos projected eigensolve")?;
+    let want = want.max(nev).min(e);
+    let (lam, u) = top_eigen(ts, want, Par::Seq)?;
     let bj = b.ncols();
     let rel: Vec<f64> = (0..nev.min(e))
-        .map(|k| {
-            let c = e - 1 - k;
+        .map(|c| {
             let mut r2 = 0.0;
             for r in 0..b.nrows() {
                 let mut s = 0.0;
@@ -335,5 +336,5 @@ fn convergence(
         .collect();
     let conv = rel.iter().filter(|&&r| r <= tol).count();
     let worst = rel.iter().copied().fold(f64::MIN_POSITIVE, f64::max);
-    Ok((conv, worst, (lam, u)))
+    Ok((conv, worst, u))
 }

@@ -1,7 +1,8 @@
 //! The generalised symmetric eigenproblem K φ = ω² M φ for the lowest pairs.
 //!
-//! Two paths behind one entry point: dense (Cholesky reduction of M and a symmetric
-//! eigensolve) for small systems, sparse shift-invert block Lanczos over a reused
+//! Two paths behind one entry point: dense (shift-invert reduction by the Cholesky
+//! factor of K − σM, tridiagonalisation, inverse iteration) for small systems or many
+//! modes, sparse shift-invert block Lanczos over a reused
 //! sparse Cholesky factorization of K − σM for large ones. Either way the returned
 //! modes are M-orthonormal Ritz vectors whose residuals are checked.
 
@@ -22,10 +23,13 @@ use faer::{Mat, Par};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EigenMethod {
-    /// Dense below [`EigenOptions::dense_limit`] equations, sparse above.
+    /// Dense up to [`EigenOptions::dense_limit`] equations, and above it (up to 1200)
+    /// when many modes are wanted (count ≥ n² / 5000: the measured crossover, e.g. 27
+    /// modes of 388 DOFs, 180 of 976); sparse otherwise.
     #[default]
     Auto,
-    /// Dense Cholesky reduction + symmetric QR.
+    /// Dense shift-invert reduction, tridiagonalisation, inverse iteration for the
+    /// wanted vectors.
     Dense,
     /// Sparse shift-invert block Lanczos.
     Sparse,
@@ -36,8 +40,9 @@ pub enum EigenMethod {
 pub struct EigenOptions {
     /// Algorithm.
     pub method: EigenMethod,
-    /// Largest system solved densely by `Auto` (default 250: measured crossover of
-    /// the dense solve and the block Lanczos for 20–60 modes).
+    /// Largest system always solved densely by `Auto` (default 250: the dense solve
+    /// wins there for any count, 12–240 modes measured); larger ones go dense when
+    /// count ≥ n² / 5000.
     pub dense_limit: usize,
     /// Largest accepted relative residual ‖Kφ − ω²Mφ‖ / ‖Kφ‖.
     pub residual_tolerance: f64,
@@ -120,7 +125,7 @@ pub fn modes(
         ));
     }
     let mut method = match opts.method {
-        EigenMethod::Auto if n <= opts.dense_limit => EigenMethod::Dense,
+        EigenMethod::Auto if auto_dense(n, count, opts.dense_limit) => EigenMethod::Dense,
         EigenMethod::Auto => EigenMethod::Sparse,
         m => m,
     };
@@ -135,22 +140,14 @@ pub fn modes(
             // e.g. a Krylov space exhausted before `count` pairs: dense instead
             Err(_) if opts.method == EigenMethod::Auto && n <= DENSE_FALLBACK => {
                 method = EigenMethod::Dense;
-                let shift = default_shift(&ks, &ms);
-                (
-                    dense_modes(&ks.to_dense(), &ms.to_dense(), count, shift, opts.par)?,
-                    shift,
-                    count,
-                )
+                let (modes, shift) = dense_sparse(&ks, &ms, count, opts.par)?;
+                (modes, shift, count)
             }
             Err(e) => return Err(e),
         },
         _ => {
-            let shift = default_shift(&ks, &ms);
-            (
-                dense_modes(&ks.to_dense(), &ms.to_dense(), count, shift, opts.par)?,
-                shift,
-                count,
-            )
+            let (modes, shift) = dense_sparse(&ks, &ms, count, opts.par)?;
+            (modes, shift, count)
         }
     };
     for j in 0..count {
@@ -181,9 +178,7 @@ pub fn modes(
         }
         let alt = match other {
             EigenMethod::Dense => {
-                let shift = default_shift(&ks, &ms);
-                dense_modes(&ks.to_dense(), &ms.to_dense(), count, shift, opts.par)
-                    .map(|m| (m, shift, count))
+                dense_sparse(&ks, &ms, count, opts.par).map(|(m, s)| (m, s, count))
             }
             _ => shift_invert::sparse_modes_guarded(&ks, &ms, count, opts.par, 16)
                 .map(|(m, c, s)| (m, s, c)),
@@ -227,6 +222,44 @@ pub fn modes(
             converged,
         },
     ))
+}
+
+/// The `Auto` rule: dense for n ≤ `dense_limit`, and for larger n up to
+/// [`DENSE_AUTO_MAX`] when count ≥ n² / [`DENSE_COUNT_DIVISOR`].
+///
+/// The dense solve costs ≈ n³ whatever the count (the tridiagonalisation of C
+/// dominates), the Lanczos grows with the count (basis ≈ 2–4 × count, full
+/// reorthogonalisation). Measured single-core crossovers (6 × 6, 8 × 8 plates,
+/// 20 × 4 cylinder strip): 388 DOFs ≈ 27 modes (12.8 vs 12.9 ms), 708 DOFs ≈ 120
+/// (67 vs 65 ms), 976 DOFs ≈ 180 (199 vs 180 ms; 240 modes 223 vs 296 ms), i.e.
+/// count ≈ n² / 5000; up to 250 DOFs the dense path wins at every count tried
+/// (12–240 modes).
+fn auto_dense(n: usize, count: usize, dense_limit: usize) -> bool {
+    n <= dense_limit || (n <= DENSE_AUTO_MAX && count * DENSE_COUNT_DIVISOR >= n * n)
+}
+
+/// See [`auto_dense`].
+const DENSE_COUNT_DIVISOR: usize = 5000;
+/// Largest system `Auto` solves densely for many modes (measured up to 976 DOFs).
+const DENSE_AUTO_MAX: usize = 1200;
+
+/// [`dense_modes`] of sparse K, M at the default σ (products with the sparse
+/// matrices); returns the modes and the σ finally used.
+fn dense_sparse(
+    k: &SparseColMat<usize, f64>,
+    m: &SparseColMat<usize, f64>,
+    count: usize,
+    par: Par,
+) -> Result<(Modes, f64)> {
+    dense::dense_modes_with(
+        k.to_dense().as_ref(),
+        m.to_dense().as_ref(),
+        count,
+        default_shift(k, m),
+        par,
+        |x| block::sym_times(k, x.as_ref(), par),
+        |x| block::sym_times(m, x.as_ref(), par),
+    )
 }
 
 /// σ = −10⁻¹⁰ · max(Kii / Mii): small against any physical ω², yet enough to make

@@ -10,7 +10,7 @@
 //! the Hermite DOFs (values and derivatives) have very different scales.
 
 use super::Modes;
-use super::block::{cholesky_lower, gram, mul, sym_eigen};
+use super::block::{cholesky_lower, gram, mul, sym_eigen, sym_eigen_qr};
 use crate::error::{Error, Result};
 use faer::linalg::triangular_solve::{
     solve_lower_triangular_in_place, solve_upper_triangular_in_place,
@@ -70,18 +70,8 @@ pub(crate) fn svqb(
     ))
 }
 
-/// The lowest `count` Ritz pairs of (K, M) on the span of `basis`.
-pub fn rayleigh_ritz(
-    basis: Mat<f64>,
-    k_times: impl Fn(&Mat<f64>) -> Mat<f64>,
-    m_times: impl Fn(&Mat<f64>) -> Mat<f64>,
-    count: usize,
-) -> Result<Modes> {
-    let (mb, kb) = (m_times(&basis), k_times(&basis));
-    rayleigh_ritz_par(basis, mb, kb, k_times, m_times, count, Par::Seq)
-}
-
-/// [`rayleigh_ritz`] given M B and K B, with the tall products spread over `par`
+/// The lowest `count` Ritz pairs of (K, M) on the span of `basis`, given M B and
+/// K B, with the tall products spread over `par`
 /// (deterministically). For a well-conditioned basis (κ(B D) < 10³, D the column
 /// scaling) the projection works on the small matrices only: with W = D V Λ^(−1/2),
 /// Qᵀ M Q = Wᵀ G W and Qᵀ K Q = Wᵀ (Bᵀ K B) W, and Φ = B W y. An ill-conditioned
@@ -139,7 +129,7 @@ pub(crate) fn rayleigh_ritz_par(
     let mut c = c.transpose().to_owned();
     solve_lower_triangular_in_place(l, c.as_mut(), Par::Seq);
     let c = sym(c);
-    let (lam, u) = sym_eigen(c.as_ref(), Par::Seq, "Rayleigh-Ritz eigensolve")?;
+    let (lam, u) = sym_eigen_qr(c.as_ref(), Par::Seq, "Rayleigh-Ritz eigensolve")?;
     let mut y = u.subcols(0, count).to_owned();
     solve_upper_triangular_in_place(l.transpose(), y.as_mut(), Par::Seq);
     let y = mul(w.as_ref(), y.as_ref());
