@@ -50,7 +50,7 @@ fn bench(c: &mut Criterion) {
 }
 
 /// Many modes of a small model, as the flutter searches want them: 120 modes of the
-/// 6 × 6 plate (388 DOFs), where `Auto` takes the dense path (count ≥ n² / 5000).
+/// 6 × 6 plate (388 DOFs), where `Auto` takes the dense path (count ≥ n² / 3500).
 fn many(c: &mut Criterion) {
     let mut g = c.benchmark_group("eigen120");
     g.sample_size(10)

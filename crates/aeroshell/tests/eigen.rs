@@ -251,7 +251,7 @@ fn strip_dense_and_sparse_agree() {
 }
 
 /// `Auto` goes by the count as well as the size: 388 DOFs are solved densely for 120
-/// modes (count ≥ n² / 5000) and by the Lanczos for 12; up to `dense_limit` always
+/// modes (count ≥ n² / 3500) and by the Lanczos for 12; up to `dense_limit` always
 /// densely.
 #[test]
 fn auto_chooses_dense_for_many_modes() {

@@ -24,8 +24,8 @@ use faer::{Mat, Par};
 #[serde(rename_all = "snake_case")]
 pub enum EigenMethod {
     /// Dense up to [`EigenOptions::dense_limit`] equations, and above it (up to 1200)
-    /// when many modes are wanted (count ≥ n² / 5000: the measured crossover, e.g. 27
-    /// modes of 388 DOFs, 180 of 976); sparse otherwise.
+    /// when many modes are wanted (count ≥ n² / 3500, from the measured crossovers:
+    /// 43 modes of 388 DOFs, 143 of 708, 272 of 976); sparse otherwise.
     #[default]
     Auto,
     /// Dense shift-invert reduction, tridiagonalisation, inverse iteration for the
@@ -42,7 +42,7 @@ pub struct EigenOptions {
     pub method: EigenMethod,
     /// Largest system always solved densely by `Auto` (default 250: the dense solve
     /// wins there for any count, 12–240 modes measured); larger ones go dense when
-    /// count ≥ n² / 5000.
+    /// count ≥ n² / 3500.
     pub dense_limit: usize,
     /// Largest accepted relative residual ‖Kφ − ω²Mφ‖ / ‖Kφ‖.
     pub residual_tolerance: f64,
@@ -229,17 +229,18 @@ pub fn modes(
 ///
 /// The dense solve costs ≈ n³ whatever the count (the tridiagonalisation of C
 /// dominates), the Lanczos grows with the count (basis ≈ 2–4 × count, full
-/// reorthogonalisation). Measured single-core crossovers (6 × 6, 8 × 8 plates,
-/// 20 × 4 cylinder strip): 388 DOFs ≈ 27 modes (12.8 vs 12.9 ms), 708 DOFs ≈ 120
-/// (67 vs 65 ms), 976 DOFs ≈ 180 (199 vs 180 ms; 240 modes 223 vs 296 ms), i.e.
-/// count ≈ n² / 5000; up to 250 DOFs the dense path wins at every count tried
-/// (12–240 modes).
+/// reorthogonalisation). Measured single-core crossovers: 6 × 6 plate, 388 DOFs, at
+/// ≈ 27 modes (12.9 vs 12.8 ms; 54 modes 14 vs 22 ms); 8 × 8 plate, 708 DOFs, at
+/// ≈ 120 (67 vs 65 ms; 180 modes 73 vs 131 ms); 20 × 4 cylinder strip, 976 DOFs,
+/// whose zero-frequency mode costs the dense path a second factorization, beyond 240
+/// (347 vs 298 ms). count = n² / 3500 (43, 143, 272 modes) stays on the safe side of
+/// all three; up to 250 DOFs the dense path won at every count tried (12–240).
 fn auto_dense(n: usize, count: usize, dense_limit: usize) -> bool {
     n <= dense_limit || (n <= DENSE_AUTO_MAX && count * DENSE_COUNT_DIVISOR >= n * n)
 }
 
 /// See [`auto_dense`].
-const DENSE_COUNT_DIVISOR: usize = 5000;
+const DENSE_COUNT_DIVISOR: usize = 3500;
 /// Largest system `Auto` solves densely for many modes (measured up to 976 DOFs).
 const DENSE_AUTO_MAX: usize = 1200;
 
