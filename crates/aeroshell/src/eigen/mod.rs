@@ -236,7 +236,7 @@ pub fn modes(
 /// whose zero-frequency mode costs the dense path a second factorization, beyond 240
 /// (347 vs 298 ms). count = n² / 3500 (43, 143, 272 modes) stays on the safe side of
 /// all three; up to 250 DOFs the dense path won at every count tried (12–240).
-fn auto_dense(n: usize, count: usize, dense_limit: usize) -> bool {
+pub(crate) fn auto_dense(n: usize, count: usize, dense_limit: usize) -> bool {
     n <= dense_limit || (n <= DENSE_AUTO_MAX && count * DENSE_COUNT_DIVISOR >= n * n)
 }
 

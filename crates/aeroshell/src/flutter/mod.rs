@@ -263,7 +263,21 @@ impl<'m> FlutterBases<'m> {
         let limit = (opts.modes.unwrap_or(opts.max_modes) * factor).min(model.dofs());
         // Every other count of the mode-count loop from the fourth on (27, 60, 120 by
         // default), so that each basis ends on a count of the loop.
-        let mut sizes: Vec<usize> = if opts.modes.is_some() {
+        // Where the largest basis goes dense on a system above the always-dense size, the
+        // tridiagonalisation of the whole system dominates and the cost hardly depends on
+        // the count (6 × 6 plate, 388 DOFs: 27 modes 12.9 ms, 120 modes 17.5 ms): one
+        // basis of the largest size replaces the ladder. Below it the count matters
+        // (1 × 10 strip, 124 DOFs: 1.25, 3.2, 5.4 ms for 27, 54, 120) and the ladder stays.
+        let n = model.dofs();
+        let dense = n > opts.eigen.dense_limit
+            && match opts.eigen.method {
+                crate::eigen::EigenMethod::Dense => true,
+                crate::eigen::EigenMethod::Sparse => false,
+                crate::eigen::EigenMethod::Auto => {
+                    crate::eigen::auto_dense(n, limit, opts.eigen.dense_limit)
+                }
+            };
+        let mut sizes: Vec<usize> = if opts.modes.is_some() || dense {
             Vec::new()
         } else {
             result::mode_counts(opts, usize::MAX)
