@@ -15,7 +15,7 @@ use crate::output::partial::{
 use crate::output::{DetailFile, PARTIAL_FILE, write_detail_files};
 use crate::plan::{Point, plan};
 use crate::record::{Param, Params, PointRecord};
-use crate::solve::{integer_keys, solve_points};
+use crate::solve::{Outcome, integer_keys, solve_points};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::collections::BTreeSet;
@@ -358,7 +358,7 @@ fn solve_all(
         .filter(|p| done[p.index].is_some() && keeps_detail(p.index) && !filed.contains(&p.index))
         .collect();
     if !redo.is_empty() {
-        for o in solve_points(&redo, integer, &|_| true, &|| {}) {
+        for o in solve_points(&redo, integer, &|_| true, &|_| {}) {
             if let (Some(s), Some(d)) = (saver.as_deref(), &o.detail) {
                 s.files(d)?;
             }
@@ -376,33 +376,48 @@ fn solve_all(
         b.set_position((points.len() - todo.len()) as u64);
         b
     });
-    let tick = || {
+    // Every point in one parallel pass (no barrier between batches: the points' costs
+    // differ by 20×); each finished point is handed to the saver at once, which rewrites
+    // the partial file when due. The records do not depend on the order they finish in.
+    let saving = std::sync::Mutex::new((saver.as_deref_mut(), None::<RunError>));
+    let solved = |o: &Outcome| {
         if let Some(b) = &bar {
             b.inc(1);
         }
-    };
-    // Chunks in sweep order so that the finished points can be saved between them; the
-    // records do not depend on how the points are split.
-    let chunk = match saver {
-        Some(_) => 2 * rayon::current_num_threads().max(1),
-        None => todo.len().max(1),
-    };
-    let chunks = todo.len().div_ceil(chunk);
-    for (k, part) in todo.chunks(chunk).enumerate() {
-        for o in solve_points(part, integer, &keeps_detail, &tick) {
-            if let Some(s) = saver.as_deref_mut() {
-                if let Some(d) = &o.detail {
-                    s.files(d)?;
-                }
-                s.keep(&o.record);
+        let Ok(mut guard) = saving.lock() else {
+            return;
+        };
+        let (saver, error) = &mut *guard;
+        if let (Some(s), None) = (saver.as_deref_mut(), &error) {
+            let r = o
+                .detail
+                .as_ref()
+                .map_or(Ok(()), |d| s.files(d))
+                .and_then(|()| {
+                    s.keep(&o.record);
+                    s.save(false)
+                });
+            if let Err(e) = r {
+                *error = Some(e);
             }
-            details.extend(o.detail);
-            let i = o.record.index;
-            done[i] = Some(o.record);
         }
-        if let Some(s) = saver.as_deref_mut() {
-            s.save(k + 1 == chunks)?;
-        }
+    };
+    let outcomes = solve_points(&todo, integer, &keeps_detail, &solved);
+    let (saver_back, error) = saving
+        .into_inner()
+        .map_err(|_| RunError::Checkpoint("a point's saver panicked".into()))?;
+    if let Some(e) = error {
+        return Err(e);
+    }
+    if let Some(s) = saver_back
+        && !todo.is_empty()
+    {
+        s.save(true)?;
+    }
+    for o in outcomes {
+        details.extend(o.detail);
+        let i = o.record.index;
+        done[i] = Some(o.record);
     }
     if let Some(b) = &bar {
         b.finish_and_clear();
@@ -428,7 +443,7 @@ fn solve_all(
         .map(|i| &points[i])
         .collect();
     if !missing.is_empty() {
-        let again = solve_points(&missing, integer, &|_| true, &|| {});
+        let again = solve_points(&missing, integer, &|_| true, &|_| {});
         details.extend(again.into_iter().filter_map(|o| o.detail));
     }
     details.sort_by_key(|d| d.index);

@@ -197,23 +197,27 @@ fn flutter(
     Ok(Outcome { record, detail })
 }
 
+/// Called with each outcome as soon as its point is solved (on a worker thread).
+pub type OnSolved<'a> = &'a (dyn Fn(&Outcome) + Sync);
+
 /// Solves one structure group; never fails (a failure becomes the points' status).
 fn solve_group(
     points: &[&Point],
     integer: &[String],
     detail: &(dyn Fn(usize) -> bool + Sync),
-    tick: &(dyn Fn() + Sync),
+    solved: OnSolved<'_>,
 ) -> Vec<Outcome> {
     let setups: Vec<PointSetup> = points.iter().map(|p| setup(p, integer)).collect();
     let fail = |status: &str| -> Vec<Outcome> {
         setups
             .iter()
             .map(|s| {
-                tick();
-                Outcome {
+                let o = Outcome {
                     record: PointRecord::failed(s, status.to_string(), None),
                     detail: None,
-                }
+                };
+                solved(&o);
+                o
             })
             .collect()
     };
@@ -233,8 +237,7 @@ fn solve_group(
             let r = catch_unwind(AssertUnwindSafe(|| {
                 flutter(&m, &bases, p, su, detail(p.index))
             }));
-            tick();
-            match r {
+            let o = match r {
                 Ok(Ok(o)) => o,
                 Ok(Err(e)) => Outcome {
                     record: PointRecord::failed(su, e.to_string(), None),
@@ -244,7 +247,9 @@ fn solve_group(
                     record: PointRecord::failed(su, panic_message(pm), None),
                     detail: None,
                 },
-            }
+            };
+            solved(&o);
+            o
         })
         .collect()
 }
@@ -254,18 +259,18 @@ pub fn solve_points(
     points: &[&Point],
     integer: &[String],
     detail: &(dyn Fn(usize) -> bool + Sync),
-    tick: &(dyn Fn() + Sync),
+    solved: OnSolved<'_>,
 ) -> Vec<Outcome> {
     let groups = structure_groups(points);
-    let solved: Vec<Vec<Outcome>> = groups
+    let outcomes: Vec<Vec<Outcome>> = groups
         .par_iter()
         .map(|g| {
             let members: Vec<&Point> = g.iter().map(|&k| points[k]).collect();
-            solve_group(&members, integer, detail, tick)
+            solve_group(&members, integer, detail, solved)
         })
         .collect();
     let mut slots: Vec<Option<Outcome>> = vec![None; points.len()];
-    for (g, outs) in groups.iter().zip(solved) {
+    for (g, outs) in groups.iter().zip(outcomes) {
         for (&k, o) in g.iter().zip(outs) {
             slots[k] = Some(o);
         }

@@ -50,8 +50,9 @@ fn points_are_bitwise_identical_on_one_and_two_threads() {
         |o: &aeroshell_sweep::RunOutput| o.details.iter().map(|d| d.index).collect::<Vec<_>>();
     assert_eq!(idx(&one), idx(&two));
 
-    // Checkpointed: solved in chunks of 2 (one thread) and 4 (two threads), saved after
-    // every chunk; the same points again.
+    // Checkpointed: every finished point handed to the saver as it finishes (interval 0:
+    // a save whenever the last one took less than 1/20 of the time since), the last one
+    // always saved; the same points again.
     let dir = scratch("determinism-chunks");
     for threads in [1, 2] {
         let cp = Checkpoint {
@@ -67,7 +68,11 @@ fn points_are_bitwise_identical_on_one_and_two_threads() {
         };
         let c = run_case_checkpointed(&case, &opts, &cp).unwrap();
         assert_eq!(c.resumed, 0);
-        assert_eq!(c.saves, 6usize.div_ceil(2 * threads), "threads {threads}");
+        assert!(
+            (1..=7).contains(&c.saves),
+            "threads {threads}: {} saves",
+            c.saves
+        );
         assert_eq!(
             points_json(&c.output),
             points_json(&one),
