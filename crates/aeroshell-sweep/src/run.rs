@@ -347,7 +347,7 @@ fn solve_all(
     integer: &[String],
     progress: bool,
     mut done: Vec<Option<PointRecord>>,
-    mut saver: Option<&mut Saver>,
+    saver: Option<&mut Saver>,
     filed: &BTreeSet<usize>,
 ) -> Result<Solved, RunError> {
     let all = points.len() <= DETAIL_POINTS;
@@ -379,7 +379,7 @@ fn solve_all(
     // Every point in one parallel pass (no barrier between batches: the points' costs
     // differ by 20×); each finished point is handed to the saver at once, which rewrites
     // the partial file when due. The records do not depend on the order they finish in.
-    let saving = std::sync::Mutex::new((saver.as_deref_mut(), None::<RunError>));
+    let saving = std::sync::Mutex::new((saver, None::<RunError>));
     let solved = |o: &Outcome| {
         if let Some(b) = &bar {
             b.inc(1);
