@@ -13,14 +13,14 @@ cases=("$@")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 best() { # best-of-3 wall time of `sweep $1`
-  local b=1e9 t0 t
+  local t0 t all=""
   for _ in 1 2 3; do
     t0=$(date +%s.%N)
     ./target/release/sweep "$1" --out "$tmp/out" --threads 1 --quiet > /dev/null
     t=$(echo "$(date +%s.%N) - $t0" | bc)
-    b=$(echo "if ($t < $b) $t else $b" | bc)
+    all="$all $t"
   done
-  echo "$b"
+  echo "$all" | awk '{m = $1; for (i = 2; i <= NF; i++) if ($i < m) m = $i; print m}'
 }
 printf '%-44s %10s %10s %8s\n' case "1 angle" "19 angles" ratio
 for f in "${cases[@]}"; do
