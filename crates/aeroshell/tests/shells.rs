@@ -177,3 +177,64 @@ fn cyclic_and_symmetric_strips_agree() {
         );
     }
 }
+
+/// Flutter of clamped and of laminated cylinders against the Ritz solution: the seed's
+/// steel cylinder with both ends clamped (u = v = w = w' = 0) at n = 12, 16, 20, and a
+/// simply supported graphite-epoxy [0/90]s cylinder (E1 = 20e6, E2 = 1.4e6, G12 = 0.8e6,
+/// ν12 = 0.3, h = 0.04) at n = 12, 16. Default strip; β_cr within 0.5 % (the strip's
+/// discretisation error in frequency is ≈ 1e-4; the coalescence magnifies it).
+#[test]
+fn clamped_and_laminated_cylinder_flutter_matches_ritz() {
+    use aeroshell::laminate::Material;
+    let (g, steel_lam, steel_wall, ss_geom) = steel_cylinder();
+    let clamped_geom = ShellGeom {
+        clamped: true,
+        ..ss_geom
+    };
+    let ge = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
+    let angles = [0.0, 90.0, 90.0, 0.0];
+    let ge_lam = Laminate::from_angles(ge, &angles, 0.04).unwrap();
+    let ge_wall = Wall::from_plies(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3, &angles, 0.04);
+    let cases = [
+        (
+            "steel clamped",
+            &steel_lam,
+            &steel_wall,
+            clamped_geom,
+            EdgeCondition::Clamped,
+            vec![12, 16, 20],
+        ),
+        (
+            "[0/90]s SS",
+            &ge_lam,
+            &ge_wall,
+            ss_geom,
+            EdgeCondition::SimplySupported,
+            vec![12, 16],
+        ),
+    ];
+    for (name, lam, wall, geom, edge, ns) in cases {
+        for n in ns {
+            let opts = ModelOptions {
+                n: Some(n),
+                circumferential: CircumferentialModel::SymmetricStrip,
+                ..Default::default()
+            };
+            let m = Model::new(g, lam.clone(), Boundary::all(edge), opts).unwrap();
+            let r = m
+                .flutter(&Flow::default(), &FlutterOptions::default())
+                .unwrap();
+            let fe = r.beta_cr.unwrap();
+            let (rb, _) = shell_flutter_beta(wall, &geom, n, 28);
+            println!(
+                "{name} n = {n}: FE {fe:.4} ({:?}, strength {:.2e}, {} modes, converged {}), Ritz {rb:.4}",
+                r.coalescing_modes,
+                r.strength.unwrap(),
+                r.info.modes_used,
+                r.info.converged
+            );
+            assert!(r.info.converged, "{name} n = {n}: {:?}", r.info.history);
+            assert!(rel(fe, rb) < 5e-3, "{name} n = {n}: FE {fe} Ritz {rb}");
+        }
+    }
+}
