@@ -85,6 +85,18 @@ def test_search_extension(ss_plate: ae.Model, ss_result: ae.FlutterResult) -> No
         ss_plate.flutter(extend_past_strong=0.5)
 
 
+def test_min_strength(ss_plate: ae.Model, ss_result: ae.FlutterResult) -> None:
+    """β_cr is the first coalescence at least ``min_strength`` strong; weaker ones are listed."""
+    r = ss_result
+    assert r.strength is not None and r.strength >= 1e-4
+    assert all(c.strength < 1e-4 for c in r.coalescences if c.beta_onset < r.beta_cr)  # type: ignore[operator]
+    strict = ss_plate.flutter(min_strength=0.0)
+    assert strict.beta_cr is not None and strict.beta_cr <= r.beta_cr  # type: ignore[operator]
+    assert strict.coalescences[0].beta_onset == strict.beta_cr
+    with pytest.raises(ValueError, match="min_strength"):
+        ss_plate.flutter(min_strength=0.5)
+
+
 def test_damping_raises_the_boundary(ss_plate: ae.Model, ss_result: ae.FlutterResult) -> None:
     r = ss_plate.flutter(mu=1e-3 * ss_plate.dofs, damping_ratio=0.0)
     assert r.damped is not None and r.damped.beta is not None

@@ -181,6 +181,7 @@ class Model:
         beta_max: float | None = None,
         full_order_check: bool = False,
         extend_past_strong: float | None = 1.0,
+        min_strength: float = 0.0001,
     ) -> dict[str, Any]: ...
 
 @final

@@ -179,6 +179,7 @@ class Model:
         beta_max: float | None = None,
         full_order_check: bool = False,
         extend_past_strong: float | None = 1.0,
+        min_strength: float = 1e-4,
     ) -> FlutterResult:
         """The flutter boundary in a supersonic flow at ``flow_angle_deg`` from α1.
 
@@ -191,11 +192,14 @@ class Model:
         ``extend_past_strong``: the search ends at this factor × the first strong
         coalescence's β (default 1: at it; e.g. 1.5 for loci past flutter in a
         coalescence plot; ``None``: at ``beta_max``). ``coalescences`` lists every
-        interval opening below ``beta_searched``.
+        interval opening below ``beta_searched``. ``min_strength``: coalescences weaker than
+        this (growth rate over frequency just past onset) are listed but are not β_cr
+        (near-crossings of nearly uncoupled modes, with no converged value); 0 makes β_cr
+        the first coalescence of any strength.
         """
         d = self._model.flutter(
             flow_angle_deg, mach, curvature_correction, mu, velocity, damping_ratio, modes, beta_max,
-            full_order_check, extend_past_strong,
+            full_order_check, extend_past_strong, min_strength,
         )
         return FlutterResult._from_native(d)
 

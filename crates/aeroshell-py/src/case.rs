@@ -61,6 +61,7 @@ pub(crate) fn request_of(case: &Case) -> Request {
         beta_max: a.beta_max,
         full_order_check: false,
         extend_past_strong: aeroshell::flutter::FlutterOptions::default().extend_past_strong,
+        min_strength: aeroshell::flutter::FlutterOptions::default().min_strength,
     }
 }
 

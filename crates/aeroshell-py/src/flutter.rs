@@ -21,6 +21,7 @@ pub(crate) struct Request {
     pub beta_max: Option<f64>,
     pub full_order_check: bool,
     pub extend_past_strong: Option<f64>,
+    pub min_strength: f64,
 }
 
 impl Request {
@@ -74,6 +75,7 @@ impl Request {
             beta_max: self.beta_max,
             full_order_check: self.full_order_check,
             extend_past_strong: self.extend_past_strong,
+            min_strength: self.min_strength,
             ..FlutterOptions::default()
         };
         opts.validate()?;
