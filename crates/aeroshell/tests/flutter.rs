@@ -334,3 +334,69 @@ fn oblong_clamped_plate_ignores_negligible_crossings() {
     let (b0, b1) = (coarse.beta_cr.unwrap(), fine.beta_cr.unwrap());
     assert!(rel(b0, b1) < 1e-3, "8 x 16: {b0}, 16 x 32: {b1}");
 }
+
+/// Oblong simply supported and clamped isotropic plates (a/b = 2 and 1/2, flow along a)
+/// on their default meshes (16 × 8, 8 × 16) against the independent Ritz solution.
+/// Separable simply supported plates: modes with different spanwise orders do not couple,
+/// so the Ritz search sees the same first coalescence (within 0.3 %). The clamped 2 : 1
+/// plate (flow along the long side) likewise; the 1 : 2 clamped plate is
+/// `oblong_clamped_plate_ignores_negligible_crossings`.
+#[test]
+fn oblong_plates_against_ritz() {
+    use aeroshell::mesh::Boundary;
+    use aeroshell::{Geometry, Model, ModelOptions};
+    let h = 0.1;
+    let wall = Wall::isotropic(alu().e1, alu().nu12, alu().rho, h);
+    for (a, b, edge) in [
+        (20.0, 10.0, EdgeCondition::SimplySupported),
+        (10.0, 20.0, EdgeCondition::SimplySupported),
+        (20.0, 10.0, EdgeCondition::Clamped),
+    ] {
+        let model = Model::new(
+            Geometry::Plate {
+                length: a,
+                width: b,
+            },
+            Laminate::single(alu(), h).unwrap(),
+            Boundary::all(edge),
+            ModelOptions::default(),
+        )
+        .unwrap();
+        let r = model
+            .flutter(&Flow::default(), &FlutterOptions::default())
+            .unwrap();
+        let clamped = edge == EdgeCondition::Clamped;
+        let (ritz, _) = plate_flutter(&wall, a, b, clamped, 12, 0.0).unwrap();
+        let fe = r.beta_cr.unwrap();
+        println!(
+            "{a} x {b} {edge:?}: FE {fe:.4} ({:?}, strength {:?}, {} modes, converged {}), Ritz {ritz:.4}",
+            r.coalescing_modes, r.strength, r.info.modes_used, r.info.converged
+        );
+        assert!(r.info.converged, "{:?}", r.info.history);
+        assert!(rel(fe, ritz) < 3e-3, "{a} x {b}: FE {fe} Ritz {ritz}");
+    }
+}
+
+/// Angle-ply [±45]2s boron-epoxy square plates (D16, D26 ≠ 0), simply supported and
+/// clamped, default 8 × 8 mesh, against the independent Ritz solution (12 × 12 functions
+/// per field, in-plane fields and the 16/26 terms included): within 0.1 % (measured 0.07 %
+/// and 0.05 %; 0.01 % and 0.016 % on 12 × 12).
+#[test]
+fn angle_ply_plates_against_ritz() {
+    let m = boron_epoxy();
+    let angles = [45.0, -45.0, 45.0, -45.0, -45.0, 45.0, -45.0, 45.0];
+    for edge in [EdgeCondition::SimplySupported, EdgeCondition::Clamped] {
+        let lam = Laminate::from_angles(m, &angles, 0.1).unwrap();
+        let wall = Wall::from_plies(m.e1, m.e2, m.g12, m.nu12, m.rho, &angles, 0.1);
+        let (ritz, _) =
+            plate_flutter(&wall, 10.0, 10.0, edge == EdgeCondition::Clamped, 12, 0.0).unwrap();
+        let r = flutter(lam, edge, 8, 0.0);
+        let fe = r.beta_cr.unwrap();
+        println!(
+            "[±45]2s {edge:?}: FE {fe:.4} ({:?}, strength {:?}), Ritz {ritz:.4}",
+            r.coalescing_modes, r.strength
+        );
+        assert!(r.info.converged, "{:?}", r.info.history);
+        assert!(rel(fe, ritz) < 1e-3, "FE {fe} Ritz {ritz}");
+    }
+}
