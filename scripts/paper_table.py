@@ -66,7 +66,13 @@ def main():
         row(fig, "n of min ω_cr", 11, wmin["n"], case)
     p = points("fig04_0090_flow_angle")
     row("Fig. 4 [(0/90)2]s, ψ = 0", "β*_cr", 600.0, p[0]["beta_star_cr"], "fig04_0090_flow_angle")
-    arg = lambda pts, key, f: f(pts, key=lambda q: q["beta_star_cr"] if q["beta_star_cr"] is not None else float("nan"))[key]
+    def arg(pts, key, f):
+        """The swept value(s) where β* is extreme (f = max or min); ties within 1e-6 joined by "="."""
+        vals = [q for q in pts if q["beta_star_cr"] is not None]
+        best = f(q["beta_star_cr"] for q in vals)
+        tied = [q[key] for q in vals if abs(q["beta_star_cr"] - best) <= 1e-6 * abs(best)]
+        return " = ".join(str(t) for t in tied)
+
     row("Fig. 4", "ψ of max / min β*", "0 / 90", f"{arg(p, 'flow_angle_deg', max)} / {arg(p, 'flow_angle_deg', min)}", "fig04_0090_flow_angle")
     p = points("fig03_pm45_flow_angle")
     row("Fig. 3 [(±45)2]s", "ψ of max / min β*", "45 / 0 and 90", f"{arg(p, 'flow_angle_deg', max)} / {arg(p, 'flow_angle_deg', min)}", "fig03_pm45_flow_angle")
