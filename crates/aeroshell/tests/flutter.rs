@@ -400,3 +400,40 @@ fn angle_ply_plates_against_ritz() {
         assert!(rel(fe, ritz) < 1e-3, "FE {fe} Ritz {ritz}");
     }
 }
+
+/// Turning the plate and the flow together changes nothing: a 20 × 10 SS aluminium plate
+/// at ψ = 0 and 30° against the 10 × 20 plate at ψ = 90° and 60° (the default meshes are
+/// the same 16 × 8 mesh turned), and ψ → ψ + 180°. Measured agreement 1e-11.
+#[test]
+fn turning_plate_and_flow_together_changes_nothing() {
+    use aeroshell::mesh::Boundary;
+    use aeroshell::{Geometry, Model, ModelOptions};
+    let beta = |a: f64, b: f64, psi: f64| {
+        Model::new(
+            Geometry::Plate {
+                length: a,
+                width: b,
+            },
+            Laminate::single(alu(), 0.1).unwrap(),
+            Boundary::all(EdgeCondition::SimplySupported),
+            ModelOptions::default(),
+        )
+        .unwrap()
+        .flutter(
+            &Flow {
+                flow_angle_deg: psi,
+                ..Default::default()
+            },
+            &FlutterOptions::default(),
+        )
+        .unwrap()
+        .beta_cr
+        .unwrap()
+    };
+    for (psi, turned) in [(0.0, 90.0), (30.0, 60.0)] {
+        let (b0, b1) = (beta(20.0, 10.0, psi), beta(10.0, 20.0, turned));
+        assert!(rel(b0, b1) < 1e-8, "psi {psi}: {b0} vs {b1}");
+        let b2 = beta(20.0, 10.0, psi + 180.0);
+        assert!(rel(b0, b2) < 1e-8, "psi {psi} + 180: {b0} vs {b2}");
+    }
+}
