@@ -414,6 +414,18 @@ impl Model {
         modes(&self.k, &self.m, count, opts)
     }
 
+    /// As [`Model::modes`], extending `prior`, the lowest modes of this model from an
+    /// earlier call (see [`crate::eigen::modes_extending`]).
+    pub fn modes_extending(
+        &self,
+        count: usize,
+        opts: &EigenOptions,
+        prior: &Modes,
+    ) -> Result<(Modes, EigenInfo)> {
+        positive("eigen.residual_tolerance", opts.residual_tolerance)?;
+        crate::eigen::modes_extending(&self.k, &self.m, count, opts, prior)
+    }
+
     /// Nodal (u, v, w) of a DOF vector at every distinct mesh node (constrained = 0).
     pub fn nodal_displacements(&self, q: &[f64]) -> Vec<[f64; 3]> {
         (0..self.mesh.node_count())

@@ -288,3 +288,112 @@ fn dense_path_is_deterministic_across_threads() {
         assert!(one.vectors == other.vectors, "vectors differ");
     }
 }
+
+/// The steel cylinder strip of the benches (L = 40, R = 20, h = 0.04, simply
+/// supported, symmetric strip, default 20 × 4 mesh: 976 DOFs) with `n` waves.
+fn cylinder_strip(n: usize) -> Model {
+    use aeroshell::mesh::Boundary;
+    use aeroshell::{CircumferentialModel, Geometry, ModelOptions};
+    Model::new(
+        Geometry::Cylinder {
+            length: 40.0,
+            radius: 20.0,
+        },
+        Laminate::single(steel(), 0.04).unwrap(),
+        Boundary::all(EdgeCondition::SimplySupported),
+        ModelOptions {
+            n: Some(n),
+            circumferential: CircumferentialModel::SymmetricStrip,
+            ..Default::default()
+        },
+    )
+    .unwrap()
+}
+
+/// `prior` → `count` modes extended against a fresh solve of `count`: ω² to 1e-9
+/// (zero modes to 1e-8 of the top ω²),
+/// every residual ≤ 1e-8, M-orthonormal. Returns the extended modes.
+fn check_extension(model: &Model, prior: usize, count: usize, par: Par) -> Modes {
+    let opts = EigenOptions {
+        method: EigenMethod::Sparse,
+        par,
+        ..Default::default()
+    };
+    let (small, _) = model.modes(prior, &opts).unwrap();
+    let (ext, info) = model.modes_extending(count, &opts, &small).unwrap();
+    let fresh = solve(model, count, EigenMethod::Sparse, par);
+    assert_eq!(ext.len(), count);
+    assert_eq!(info.method, EigenMethod::Sparse);
+    assert!(info.max_residual <= 1e-8, "{:?}", info.residuals);
+    // zero modes (rigid-body, or the strip's n-independent one) agree to round-off
+    let zero = 1e-8 * fresh.omega2[count - 1];
+    for (j, (a, b)) in fresh.omega2.iter().zip(&ext.omega2).enumerate() {
+        let ok = if a.abs() < zero {
+            b.abs() < zero
+        } else {
+            rel(*a, *b) < 1e-9
+        };
+        assert!(ok, "mode {j}: fresh {a} extended {b}");
+    }
+    assert!(orthonormality_error(model, &ext) < 1e-10);
+    ext
+}
+
+/// A 120-mode basis of the 976-DOF cylinder strip extending the 54-mode one agrees
+/// with a fresh 120-mode solve.
+#[test]
+fn extended_basis_of_cylinder_strip() {
+    let model = cylinder_strip(16);
+    assert_eq!(model.dofs(), 976);
+    check_extension(&model, 54, 120, Par::Seq);
+}
+
+/// Likewise a clamped 12 × 12 plate, 54 → 120 modes (sparse path).
+#[test]
+fn extended_basis_of_plate() {
+    let model = square_plate(cross_ply(), EdgeCondition::Clamped, 12);
+    check_extension(&model, 54, 120, Par::Seq);
+}
+
+/// A free plate's six zero modes in the prior basis: the extension keeps them and
+/// finds the elastic ones above.
+#[test]
+fn extended_basis_with_zero_modes() {
+    let model = square_plate(
+        Laminate::single(alu(), 0.1).unwrap(),
+        EdgeCondition::Free,
+        8,
+    );
+    let ext = check_extension(&model, 10, 40, Par::Seq);
+    let w7 = ext.omega2[6];
+    assert_eq!(ext.omega2.iter().filter(|w| w.abs() < 1e-6 * w7).count(), 6);
+}
+
+/// The extension is bitwise the same with 1 and 2 threads and `Seq`, on the 12 036-DOF
+/// plate of [`sparse_path_is_deterministic_across_threads`] (12 → 30 modes).
+#[test]
+fn extended_basis_is_deterministic_across_threads() {
+    let model = square_plate(cross_ply(), EdgeCondition::Clamped, 32);
+    let opts = |par| EigenOptions {
+        method: EigenMethod::Sparse,
+        par,
+        ..Default::default()
+    };
+    let (small, _) = model.modes(12, &opts(Par::Seq)).unwrap();
+    let extend = |par| model.modes_extending(30, &opts(par), &small).unwrap();
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| extend(Par::rayon(threads)))
+    };
+    let (one, info) = run(1);
+    assert!(info.max_residual <= 1e-8, "{info:?}");
+    let (two, _) = run(2);
+    let (seq, _) = extend(Par::Seq);
+    for other in [&two, &seq] {
+        assert_eq!(one.omega2, other.omega2);
+        assert!(one.vectors == other.vectors, "vectors differ");
+    }
+}

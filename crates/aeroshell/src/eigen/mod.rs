@@ -225,6 +225,74 @@ pub fn modes(
     ))
 }
 
+/// The lowest `count` eigenpairs of K φ = ω² M φ, extending `prior`, the lowest
+/// `prior.len()` < `count` pairs of the same problem (accurate, residuals ≈ 1e-10,
+/// M-orthonormal: an earlier result of [`modes`]).
+///
+/// On the sparse path the prior vectors, mapped into the Jacobi-scaled space
+/// (φ̃ = D⁻¹ φ; M̃-orthonormality is kept), are deflated from the Lanczos operator
+/// like zero modes and joined into the final Rayleigh–Ritz, so only the
+/// `count − prior.len()` new pairs converge. Measured on flutter's basis ladder of
+/// the 976-DOF steel cylinder strip (n = 6, 16, 20; 1 core): 240 modes from 120
+/// take 123–127 ms against 288–291 fresh (the Lanczos basis 368 vectors, not 720);
+/// 120 from 54 take 98, 82, 72 ms against 99, 94, 94 (the Lanczos still needs
+/// 290–350 vectors: beyond the wanted pairs a tail of ≈ 230–280 that does not
+/// shrink with them). The result passes the same residual check;
+/// when it misses (or fails) the fresh [`modes`] solve, with its retries, runs
+/// instead. Other paths (dense, or a prior not smaller than `count`) are [`modes`].
+pub fn modes_extending(
+    k: &SparseColMat<usize, f64>,
+    m: &SparseColMat<usize, f64>,
+    count: usize,
+    opts: &EigenOptions,
+    prior: &Modes,
+) -> Result<(Modes, EigenInfo)> {
+    let n = k.nrows();
+    let sparse = match opts.method {
+        EigenMethod::Auto => !auto_dense(n, count, opts.dense_limit),
+        m => m == EigenMethod::Sparse,
+    };
+    let p = prior.len();
+    if !sparse || p == 0 || p >= count || count > n || prior.vectors.nrows() != n {
+        return modes(k, m, count, opts);
+    }
+    let d = jacobi_scaling(k, m);
+    let (ks, ms) = (scaled(k, &d), scaled(m, &d));
+    let z = Mat::from_fn(n, p, |i, j| prior.vectors[(i, j)] / d[i]);
+    let ext = shift_invert::sparse_modes_extending(
+        &ks,
+        &ms,
+        count,
+        opts.par,
+        4,
+        z.as_ref(),
+        &prior.omega2,
+    );
+    if let Ok((mut modes, converged, shift)) = ext {
+        for j in 0..count {
+            for i in 0..n {
+                modes.vectors[(i, j)] *= d[i];
+            }
+        }
+        let residuals = residuals(k, m, &modes, opts.par);
+        let max_residual = residuals.iter().copied().fold(0.0, f64::max);
+        if max_residual <= opts.residual_tolerance {
+            return Ok((
+                modes,
+                EigenInfo {
+                    method: EigenMethod::Sparse,
+                    dofs: n,
+                    residuals,
+                    max_residual,
+                    shift,
+                    converged,
+                },
+            ));
+        }
+    }
+    modes(k, m, count, opts)
+}
+
 /// The `Auto` rule: dense for n ≤ `dense_limit`, and for larger n up to
 /// [`DENSE_AUTO_MAX`] when count ≥ n² / [`DENSE_COUNT_DIVISOR`].
 ///

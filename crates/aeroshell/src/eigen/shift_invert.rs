@@ -267,6 +267,57 @@ pub(crate) fn sparse_modes_guarded(
     if nz > 0 && lowest.is_finite() && si.shift().abs() < 1e-3 * lowest {
         si.refactor(k, -0.1 * lowest, par)?;
     }
+    deflated_modes(&si, k, m, z, probe, count, par, guard, b)
+}
+
+/// The lowest `count` pairs of a problem whose `prior` lowest pairs (vectors M-
+/// orthonormal in the scaled space, ω² ascending, residuals ≈ 1e-10) are known: they
+/// are deflated from the Lanczos operator as zero modes are, so that only the
+/// `count − prior` new pairs converge, and joined into the final Rayleigh–Ritz. The
+/// probe of [`sparse_modes_guarded`] is skipped: the prior pairs say whether zero
+/// modes exist and where the lowest non-zero ω² lies (the shift follows the same
+/// rule). The Lanczos starts from a pseudo-random block.
+pub(crate) fn sparse_modes_extending(
+    k: &SparseColMat<usize, f64>,
+    m: &SparseColMat<usize, f64>,
+    count: usize,
+    par: Par,
+    guard: usize,
+    prior: MatRef<'_, f64>,
+    prior_omega2: &[f64],
+) -> Result<(Modes, usize, f64)> {
+    let mut si = ShiftInvert::new(k, m, None, par)?;
+    let n = si.nrows();
+    let b = block_size(count, n).min(n);
+    let nz = prior_omega2
+        .iter()
+        .filter(|w| w.abs() < 100.0 * si.shift().abs())
+        .count();
+    let lowest = prior_omega2.get(nz).copied().unwrap_or(f64::INFINITY);
+    if nz > 0 && lowest.is_finite() && si.shift().abs() < 1e-3 * lowest {
+        si.refactor(k, -0.1 * lowest, par)?;
+    }
+    let probe = Mat::<f64>::zeros(n, 0);
+    deflated_modes(&si, k, m, prior.to_owned(), probe, count, par, guard, b)
+}
+
+/// Block Lanczos on the operator with the known pairs Z deflated, sharpening, and
+/// Rayleigh–Ritz on span(Z, Y): the common end of [`sparse_modes_guarded`] (Z = the
+/// zero modes) and [`sparse_modes_extending`] (Z = the prior modes).
+#[allow(clippy::too_many_arguments)]
+fn deflated_modes(
+    si: &ShiftInvert,
+    k: &SparseColMat<usize, f64>,
+    m: &SparseColMat<usize, f64>,
+    z: Mat<f64>,
+    probe: Mat<f64>,
+    count: usize,
+    par: Par,
+    guard: usize,
+    b: usize,
+) -> Result<(Modes, usize, f64)> {
+    let n = si.nrows();
+    let nz = z.ncols();
     let kx = |x: &Mat<f64>| sym_times(k, x.as_ref(), par);
     let mx = |x: &Mat<f64>| sym_times(m, x.as_ref(), par);
     if nz >= count {
@@ -276,7 +327,7 @@ pub(crate) fn sparse_modes_guarded(
     }
     let mz = sym_times(m, z.as_ref(), par);
     let op = Operator {
-        si: &si,
+        si,
         m,
         z: z.as_ref(),
         mz: mz.as_ref(),
@@ -298,7 +349,7 @@ pub(crate) fn sparse_modes_guarded(
     // Y = S X; K Y = M X + σ M Y since (K − σM) Y = M X (before the deflation,
     // which only removes zero-mode components: K Z ≈ 0 and M Z is known).
     let mut y = out.m_vectors.clone();
-    solve_block(&si, y.as_mut(), par);
+    solve_block(si, y.as_mut(), par);
     let my0 = mx(&y);
     let mut ky = out.m_vectors;
     ky += si.shift() * &my0;

@@ -227,13 +227,21 @@ impl FlutterOptions {
 /// A search starts on the smallest basis and moves to the next only while its
 /// mode-count loop has not converged; most structures converge with 20–30 modes. Each
 /// basis (modes, eigen diagnostics and flow-independent projections) is computed once,
-/// on first use, and shared by every flow searched on it, also across threads.
+/// on first use, and shared by every flow searched on it, also across threads. On the
+/// sparse path a basis extends the one below it ([`Model::modes_extending`]): only the
+/// new modes are converged, the earlier ones are kept (β_cr moves by round-off only:
+/// ≤ 7e-10 relative refined to 1e-11 on the Fig. 8 points; at the default 1e-6
+/// refinement the bisection itself can land up to 6e-7 apart).
 pub struct FlutterBases<'m> {
     model: &'m Model,
     opts: FlutterOptions,
     sizes: Vec<usize>,
     bases: Vec<OnceLock<Result<Basis>>>,
 }
+
+/// Largest residual of a basis whose modes the next basis is built on (deflated
+/// from its Lanczos); the sparse path's pairs come out ≈ 1e-11…1e-9.
+const EXTEND_MAX_RESIDUAL: f64 = 1e-8;
 
 /// One basis of [`FlutterBases`].
 struct Basis {
@@ -300,7 +308,24 @@ impl<'m> FlutterBases<'m> {
     fn basis(&self, k: usize) -> Result<&Basis> {
         self.bases[k]
             .get_or_init(|| {
-                let (modes, info) = self.model.modes(self.sizes[k], &self.opts.eigen)?;
+                // A larger basis extends the one below it (its modes are deflated from
+                // the Lanczos, only the new ones converge) when that one is accurate:
+                // 240 modes of a 976-DOF strip 290 → 125 ms; seed Fig. 8 shell study
+                // (75 strip points, 1 thread) 20.2–21.0 → 15.4–15.9 s.
+                let prior = match k {
+                    0 => None,
+                    _ => self.basis(k - 1).ok().filter(|b| {
+                        b.info.method == crate::eigen::EigenMethod::Sparse
+                            && b.info.max_residual <= EXTEND_MAX_RESIDUAL
+                    }),
+                };
+                let (modes, info) = match prior {
+                    Some(p) => {
+                        self.model
+                            .modes_extending(self.sizes[k], &self.opts.eigen, &p.modes)?
+                    }
+                    None => self.model.modes(self.sizes[k], &self.opts.eigen)?,
+                };
                 let modal = ModalBasis::new(self.model, &modes)?;
                 Ok(Basis { modes, info, modal })
             })
