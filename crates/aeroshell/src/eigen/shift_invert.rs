@@ -249,6 +249,21 @@ pub fn sparse_modes(
     sparse_modes_guarded(k, m, count, par, 4)
 }
 
+/// With `nz` zero modes and the default σ tiny beside the lowest non-zero ω² (K − σM is
+/// then nearly singular and the solves lose digits), refactors K − σM at σ = −ω²_low / 10.
+fn move_shift_off_zero_modes(
+    si: &mut ShiftInvert,
+    k: &SparseColMat<usize, f64>,
+    nz: usize,
+    lowest: f64,
+    par: Par,
+) -> Result<()> {
+    if nz > 0 && lowest.is_finite() && si.shift().abs() < 1e-3 * lowest {
+        si.refactor(k, -0.1 * lowest, par)?;
+    }
+    Ok(())
+}
+
 /// [`sparse_modes`] converging `guard` pairs beyond the wanted ones (more guard pairs
 /// sharpen the top wanted pairs: the retry of [`super::modes`] when a pair missed
 /// the residual check).
@@ -263,10 +278,7 @@ pub(crate) fn sparse_modes_guarded(
     let n = si.nrows();
     let b = block_size(count, n).min(n);
     let (z, lowest, probe) = zero_modes(&si, k, m, b, par)?;
-    let nz = z.ncols();
-    if nz > 0 && lowest.is_finite() && si.shift().abs() < 1e-3 * lowest {
-        si.refactor(k, -0.1 * lowest, par)?;
-    }
+    move_shift_off_zero_modes(&mut si, k, z.ncols(), lowest, par)?;
     deflated_modes(&si, k, m, z, probe, count, par, guard, b)
 }
 
@@ -294,9 +306,7 @@ pub(crate) fn sparse_modes_extending(
         .filter(|w| w.abs() < 100.0 * si.shift().abs())
         .count();
     let lowest = prior_omega2.get(nz).copied().unwrap_or(f64::INFINITY);
-    if nz > 0 && lowest.is_finite() && si.shift().abs() < 1e-3 * lowest {
-        si.refactor(k, -0.1 * lowest, par)?;
-    }
+    move_shift_off_zero_modes(&mut si, k, nz, lowest, par)?;
     let probe = Mat::<f64>::zeros(n, 0);
     deflated_modes(&si, k, m, prior.to_owned(), probe, count, par, guard, b)
 }
