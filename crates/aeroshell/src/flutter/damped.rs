@@ -9,7 +9,8 @@ use super::march::eigenvalues;
 use super::result::Coalescence;
 use super::{AeroDamping, Flow};
 use crate::error::{Error, Result};
-use faer::{Mat, MatRef};
+use crate::eigen::nonsymmetric::nonsymmetric_eigenvalues;
+use faer::{Mat, MatRef, c64};
 
 /// The damped flutter boundary.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -28,6 +29,12 @@ pub struct DampedBoundary {
 /// the trusted part of the basis (at least half of the displacement part of the
 /// eigenvector on the first `trusted` modes; the top of a truncated basis gives
 /// artefacts), and |Im s| of that root.
+///
+/// The roots come from the eigenvalues-only QR of [`crate::eigen::nonsymmetric`]; an
+/// eigenvector is computed only for the candidates, in decreasing Re s, by inverse
+/// iteration, until one lives in the trusted part. (faer's full eigendecomposition of
+/// the companion matrix took 240 s on one 180 × 180 case with ζ = 0.02, its Schur
+/// reordering stuck in 2 × 2 swaps.)
 fn growth(
     omega2: &[f64],
     ka: MatRef<'_, f64>,
@@ -52,19 +59,49 @@ fn growth(
                 })
         }
     });
-    let e = a
-        .eigen()
-        .map_err(|e| Error::linalg("companion-form flutter eigenproblem", e))?;
-    let mut best = (f64::NEG_INFINITY, 0.0);
-    for k in 0..2 * n {
-        let (s, u) = (e.S()[k], e.U().col(k));
+    let mut roots = nonsymmetric_eigenvalues(a.as_ref())?;
+    // One root of each conjugate pair (the growth test uses |Im s|), largest Re first.
+    roots.retain(|s| s.im >= 0.0);
+    roots.sort_by(|x, y| y.re.total_cmp(&x.re));
+    for s in roots {
+        let u = inverse_iteration(a.as_ref(), s)?;
         let total: f64 = (0..n).map(|i| u[i].norm_sqr()).sum();
         let inside: f64 = (0..trusted.min(n)).map(|i| u[i].norm_sqr()).sum();
-        if inside >= 0.5 * total && s.re > best.0 {
-            best = (s.re, s.im.abs());
+        if inside >= 0.5 * total {
+            return Ok((s.re, s.im.abs()));
         }
     }
-    Ok(best)
+    Ok((f64::NEG_INFINITY, 0.0))
+}
+
+/// The eigenvector of real `a` for its eigenvalue near `s`: two steps of inverse
+/// iteration (A − s' I) x_{k+1} = x_k on a pseudo-random start, with s' = s moved off
+/// the exact root by 1e-10 ‖A‖ so the complex LU stays regular.
+fn inverse_iteration(a: MatRef<'_, f64>, s: c64) -> Result<Vec<c64>> {
+    let n = a.nrows();
+    let scale = a.norm_max().max(f64::MIN_POSITIVE);
+    let shift = s + c64::new(1e-10 * scale, 1e-10 * scale);
+    let m = Mat::<c64>::from_fn(n, n, |i, j| {
+        let v = c64::new(a[(i, j)], 0.0);
+        if i == j { v - shift } else { v }
+    });
+    let lu = m.partial_piv_lu();
+    let mut x = Mat::<c64>::from_fn(n, 1, |i, _| {
+        let t = (i as f64 + 1.0) * 0.618_033_988_75;
+        c64::new(t - t.floor() - 0.5, 0.25)
+    });
+    for _ in 0..2 {
+        x = faer::linalg::solvers::Solve::solve(&lu, &x);
+        let norm = (0..n).map(|i| x[(i, 0)].norm_sqr()).sum::<f64>().sqrt();
+        if !(norm.is_finite() && norm > 0.0) {
+            return Err(Error::linalg(
+                "companion-form flutter eigenvector",
+                "inverse iteration broke down",
+            ));
+        }
+        x = Mat::from_fn(n, 1, |i, _| x[(i, 0)] / norm);
+    }
+    Ok((0..n).map(|i| x[(i, 0)]).collect())
 }
 
 /// First β in (0, beta_max] at which the damped system is unstable. The undamped
