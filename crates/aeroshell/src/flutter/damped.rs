@@ -8,8 +8,8 @@
 use super::march::eigenvalues;
 use super::result::Coalescence;
 use super::{AeroDamping, Flow};
-use crate::error::{Error, Result};
 use crate::eigen::nonsymmetric::nonsymmetric_eigenvalues;
+use crate::error::{Error, Result};
 use faer::{Mat, MatRef, c64};
 
 /// The damped flutter boundary.
