@@ -189,3 +189,69 @@ fn eq16_boundary(
     }
     Ok(None)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `growth` (QR roots, inverse iteration for the candidates) against the full
+    /// eigendecomposition it replaced, on small random damped systems where faer's is
+    /// fast: the same largest trusted Re s and its |Im s|.
+    #[test]
+    fn growth_matches_the_full_eigendecomposition() {
+        let n = 7;
+        let omega2: Vec<f64> = (0..n).map(|i| (1.0 + i as f64).powi(2)).collect();
+        let r = |i: usize, j: usize, s: usize| {
+            let t = ((i * 31 + j * 17 + s * 7) as f64 * 0.618_033_988_75).fract();
+            t - 0.5
+        };
+        let ka = Mat::from_fn(
+            n,
+            n,
+            |i, j| if i == j { 0.0 } else { r(i, j, 1) - r(j, i, 1) },
+        );
+        let c0 = Mat::from_fn(n, n, |i, j| {
+            0.1 * (r(i, j, 2) + r(j, i, 2)) + f64::from(u8::from(i == j))
+        });
+        let flow = Flow {
+            damping: Some(AeroDamping::Mu(0.05)),
+            damping_ratio: 0.02,
+            ..Default::default()
+        };
+        for (beta, trusted) in [(0.5, 7), (3.0, 7), (6.0, 5), (12.0, 4)] {
+            let (re, im) = growth(&omega2, ka.as_ref(), c0.as_ref(), &flow, beta, trusted).unwrap();
+            let mu = 0.05;
+            let a = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
+                (true, true) => 0.0,
+                (true, false) => f64::from(u8::from(j - n == i)),
+                (false, true) => {
+                    -(beta * ka[(i - n, j)] + if i - n == j { omega2[j] } else { 0.0 })
+                }
+                (false, false) => {
+                    let (p, q) = (i - n, j - n);
+                    -(mu * c0[(p, q)] + if p == q { 0.04 * omega2[p].sqrt() } else { 0.0 })
+                }
+            });
+            let e = a.eigen().unwrap();
+            let mut best = (f64::NEG_INFINITY, 0.0);
+            for k in 0..2 * n {
+                let (s, u) = (e.S()[k], e.U().col(k));
+                let total: f64 = (0..n).map(|i| u[i].norm_sqr()).sum();
+                let inside: f64 = (0..trusted).map(|i| u[i].norm_sqr()).sum();
+                if inside >= 0.5 * total && s.re > best.0 {
+                    best = (s.re, s.im.abs());
+                }
+            }
+            assert!(
+                (re - best.0).abs() <= 1e-9 * (1.0 + best.0.abs()),
+                "beta {beta}: {re} vs {}",
+                best.0
+            );
+            assert!(
+                (im - best.1).abs() <= 1e-9 * (1.0 + best.1),
+                "beta {beta}: {im} vs {}",
+                best.1
+            );
+        }
+    }
+}
