@@ -78,7 +78,6 @@ impl Request {
             min_strength: self.min_strength,
             ..FlutterOptions::default()
         };
-        opts.validate()?;
         Ok((flow, opts))
     }
 }

@@ -13,7 +13,7 @@
 //! onset, and the basis it settles on carries on from there to the final stop without
 //! marching again from β = 0.
 
-use super::result::{Coalescence, Loci};
+use super::result::{Coalescence, Loci, first_at_least};
 use super::tracking::match_branches;
 use crate::eigen::nonsymmetric::{NonsymmetricWork, eigenvalues_into};
 use crate::error::Result;
@@ -59,14 +59,12 @@ impl Stop {
     /// The β at which a search with coalescences `found` (in order of onset) may end.
     fn limit(&self, found: &[Coalescence], beta_max: f64) -> f64 {
         let at = match *self {
-            Stop::FirstOnset { min_strength } => found
-                .iter()
-                .find(|c| c.strength >= min_strength)
-                .map(|c| c.beta_onset),
-            Stop::FirstStrong { threshold, extend } => found
-                .iter()
-                .find(|c| c.strength >= threshold)
-                .map(|c| extend * c.beta_onset),
+            Stop::FirstOnset { min_strength } => {
+                first_at_least(found, min_strength).map(|c| c.beta_onset)
+            }
+            Stop::FirstStrong { threshold, extend } => {
+                first_at_least(found, threshold).map(|c| extend * c.beta_onset)
+            }
             Stop::Limit => None,
         };
         at.map_or(beta_max, |b| b.min(beta_max))

@@ -193,11 +193,7 @@ impl FlutterOptions {
         if let Some(b) = self.beta_max {
             positive("aero.beta_max", b)?;
         }
-        if let Some(x) = self.extend_past_strong
-            && !(x.is_finite() && x >= 1.0)
-        {
-            return Err(Error::invalid("flutter.extend_past_strong", x, ">= 1"));
-        }
+        check_extension(self.extend_past_strong)?;
         let r = self.refine_tolerance;
         if !(r.is_finite() && r > 0.0 && r < 0.1) {
             return Err(Error::invalid("flutter.refine_tolerance", r, "in (0, 0.1)"));
@@ -219,6 +215,16 @@ impl FlutterOptions {
             ));
         }
         Ok(())
+    }
+}
+
+/// `flutter.extend_past_strong`, when given, is finite and ≥ 1.
+fn check_extension(extend_past_strong: Option<f64>) -> Result<()> {
+    match extend_past_strong {
+        Some(x) if !(x.is_finite() && x >= 1.0) => {
+            Err(Error::invalid("flutter.extend_past_strong", x, ">= 1"))
+        }
+        _ => Ok(()),
     }
 }
 
@@ -357,11 +363,7 @@ impl<'m> FlutterBases<'m> {
         extend_past_strong: Option<f64>,
     ) -> Result<FlutterResult> {
         flow.validate()?;
-        if let Some(x) = extend_past_strong
-            && !(x.is_finite() && x >= 1.0)
-        {
-            return Err(Error::invalid("flutter.extend_past_strong", x, ">= 1"));
-        }
+        check_extension(extend_past_strong)?;
         let last = self.sizes.len() - 1;
         let mut prior = Vec::new();
         // The last unconverged basis and its loop: the answer when the next basis

@@ -158,9 +158,14 @@ pub(super) fn mode_counts(opts: &FlutterOptions, available: usize) -> Vec<usize>
     v
 }
 
+/// The first coalescence of `found` (in order of onset) at least `strength` strong.
+pub(super) fn first_at_least(found: &[Coalescence], strength: f64) -> Option<&Coalescence> {
+    found.iter().find(|c| c.strength >= strength)
+}
+
 /// The headline coalescence: the first at least `min_strength` strong.
 fn headline<'a>(found: &'a [Coalescence], opts: &FlutterOptions) -> Option<&'a Coalescence> {
-    found.iter().find(|c| c.strength >= opts.min_strength)
+    first_at_least(found, opts.min_strength)
 }
 
 /// Branches trusted in a basis of n modes (at least 2).
@@ -331,10 +336,7 @@ pub(super) fn finish(
         );
     }
     let first = headline(&found, opts).cloned();
-    let first_strong = found
-        .iter()
-        .find(|c| c.strength >= opts.strong_threshold)
-        .cloned();
+    let first_strong = first_at_least(&found, opts.strong_threshold).cloned();
     let ka = sub(&red.ka, n);
     let damped = if flow.damping.is_some() || flow.damping_ratio > 0.0 {
         // The whole basis, with roots that live on its untrusted top ignored (they give
