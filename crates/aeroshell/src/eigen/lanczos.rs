@@ -194,6 +194,7 @@ pub(crate) fn block_lanczos(
     let mut prev: Option<(usize, f64)> = None;
     let mut last_b: Mat<f64>;
     let mut last_off: usize;
+    let mut final_check: Option<(usize, Mat<f64>)> = None;
     loop {
         let j = basis.q.len() - 1;
         let (s, bj) = (basis.off[j], basis.q[j].ncols());
@@ -220,8 +221,11 @@ pub(crate) fn block_lanczos(
         let grow = (room - e).min(bsize);
         let check = e >= next_check || grow == 0 || qn.ncols() == 0;
         if check {
-            let (conv, worst, _) = convergence(&basis.t, &last_b, last_off, need, need, tol)?;
+            // The vectors of all `nev` pairs: when this check ends the iteration they
+            // are the result (a second e × e eigensolve cost as much as the check).
+            let (conv, worst, s) = convergence(&basis.t, &last_b, last_off, need, nev, tol)?;
             if conv >= need.min(e) || grow == 0 {
+                final_check = Some((conv, s));
                 break;
             }
             // Each check costs an e × e eigensolve: skip ahead by the dimensions the
@@ -290,10 +294,15 @@ pub(crate) fn block_lanczos(
         basis.q.push(qn);
         basis.mq.push(mqn);
     }
-    let e = basis.dim();
-    let t = basis.t.as_ref().submatrix(0, 0, e, e).to_owned();
-    let count = nev.min(e);
-    let (conv, _, s) = convergence(&t, &last_b, last_off, need, count, tol)?;
+    let (conv, s) = match final_check {
+        Some(done) => done,
+        None => {
+            let e = basis.dim();
+            let t = basis.t.as_ref().submatrix(0, 0, e, e).to_owned();
+            let (conv, _, s) = convergence(&t, &last_b, last_off, need, nev.min(e), tol)?;
+            (conv, s)
+        }
+    };
     let (vectors, m_vectors) = basis.combine(s.as_ref(), op.par);
     Ok(LanczosOutput {
         vectors,

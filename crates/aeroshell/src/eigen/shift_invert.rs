@@ -39,11 +39,18 @@ impl ShiftInvert {
         par: Par,
     ) -> Result<Self> {
         let shift = shift.unwrap_or_else(|| default_shift(k, m));
+        // Supernodal always: faer's flop-ratio rule picks the simplicial (scalar) kernels
+        // for the 1 000-DOF shell strips, whose block solves of 8–16 columns then ran
+        // 10–15 % slower overall (976-DOF strip: 54 modes 52 → 44 ms, 120 modes 96 → 86).
         let symbolic = factorize_symbolic_cholesky(
             k.symbolic(),
             Side::Lower,
             SymmetricOrdering::Amd,
-            Default::default(),
+            faer::sparse::linalg::cholesky::CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold:
+                    faer::sparse::linalg::SupernodalThreshold::FORCE_SUPERNODAL,
+                ..Default::default()
+            },
         )
         .map_err(|e| Error::linalg("symbolic Cholesky of K - sigma M", e))?;
         let mut this = Self {
