@@ -255,7 +255,7 @@ impl Tridiagonal {
         // sequential: faer's parallel tridiagonalisation splits its reductions by the
         // thread count, which would change the bits
         let par = Par::Seq;
-        use faer::linalg::evd::{self, tridiag};
+        use faer::linalg::evd::tridiag;
         let n = c.nrows();
         let bs = faer::linalg::qr::no_pivoting::factor::recommended_block_size::<f64>(n, n);
         let mut h = Mat::<f64>::zeros(bs, n.saturating_sub(1));
@@ -275,32 +275,13 @@ impl Tridiagonal {
         }
         let d: Vec<f64> = (0..n).map(|i| c[(i, i)]).collect();
         let e: Vec<f64> = (0..n.saturating_sub(1)).map(|i| c[(i + 1, i)]).collect();
-        let mut dd = faer::diag::Diag::<f64>::zeros(n);
-        let mut ee = faer::diag::Diag::<f64>::zeros(n);
-        for i in 0..n {
-            dd[i] = d[i];
-            if i + 1 < n {
-                ee[i] = e[i];
+        let theta = match super::tridiagonal::eigenvalues(&d, &e) {
+            Some(mut asc) => {
+                asc.reverse();
+                asc
             }
-        }
-        let mut s = faer::diag::Diag::<f64>::zeros(n);
-        let mut mem = MemBuffer::new(evd::self_adjoint_evd_scratch::<f64>(
-            n,
-            evd::ComputeEigenvectors::No,
-            par,
-            Default::default(),
-        ));
-        evd::tridiagonal_self_adjoint_evd(
-            dd.as_ref(),
-            ee.as_ref(),
-            s.as_mut(),
-            None,
-            par,
-            MemStack::new(&mut mem),
-            Default::default(),
-        )
-        .map_err(|err| Error::linalg("tridiagonal eigenvalues", err))?;
-        let theta = (0..n).map(|j| s[n - 1 - j]).collect();
+            None => faer_eigenvalues(&d, &e)?,
+        };
         Ok(Self { c, h, d, e, theta })
     }
 
@@ -329,6 +310,40 @@ impl Tridiagonal {
         }
         v
     }
+}
+
+/// Eigenvalues of the tridiagonal (d, e), descending, by faer's general QR: the
+/// fallback of [`super::tridiagonal::eigenvalues`].
+fn faer_eigenvalues(d: &[f64], e: &[f64]) -> Result<Vec<f64>> {
+    use faer::linalg::evd;
+    let par = Par::Seq;
+    let n = d.len();
+    let mut dd = faer::diag::Diag::<f64>::zeros(n);
+    let mut ee = faer::diag::Diag::<f64>::zeros(n);
+    for i in 0..n {
+        dd[i] = d[i];
+        if i + 1 < n {
+            ee[i] = e[i];
+        }
+    }
+    let mut s = faer::diag::Diag::<f64>::zeros(n);
+    let mut mem = MemBuffer::new(evd::self_adjoint_evd_scratch::<f64>(
+        n,
+        evd::ComputeEigenvectors::No,
+        par,
+        Default::default(),
+    ));
+    evd::tridiagonal_self_adjoint_evd(
+        dd.as_ref(),
+        ee.as_ref(),
+        s.as_mut(),
+        None,
+        par,
+        MemStack::new(&mut mem),
+        Default::default(),
+    )
+    .map_err(|err| Error::linalg("tridiagonal eigenvalues", err))?;
+    Ok((0..n).map(|j| s[n - 1 - j]).collect())
 }
 
 /// Eigenvectors of the symmetric tridiagonal T (diagonal `d`, off-diagonal `e`) for

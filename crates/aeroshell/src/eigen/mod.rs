@@ -12,6 +12,7 @@ mod lanczos;
 pub mod nonsymmetric;
 mod ritz;
 mod shift_invert;
+mod tridiagonal;
 
 pub use dense::dense_modes;
 pub use shift_invert::{ShiftInvert, sparse_modes};
