@@ -6,4 +6,4 @@ mod product;
 
 pub use dof_map::DofMap;
 pub use pattern::Pattern;
-pub use product::{spmm, spmm_into, spmm_t_into};
+pub use product::{spmm, spmm_into, spmm_t_into, spmm_t_pair_into};

@@ -100,6 +100,19 @@ pub(crate) fn sym_times(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, par: P
     y
 }
 
+/// (A X, B X) for symmetric sparse A, B of one pattern, in one pass.
+pub(crate) fn sym_times_pair(
+    a: &SparseColMat<usize, f64>,
+    b: &SparseColMat<usize, f64>,
+    x: MatRef<'_, f64>,
+    par: Par,
+) -> (Mat<f64>, Mat<f64>) {
+    let mut ya = Mat::<f64>::zeros(a.nrows(), x.ncols());
+    let mut yb = Mat::<f64>::zeros(b.nrows(), x.ncols());
+    crate::assembly::spmm_t_pair_into(a, b, x, ya.as_mut(), yb.as_mut(), par);
+    (ya, yb)
+}
+
 /// (K − σM)⁻¹ B in place, [`SOLVE_COLS`] columns per solve, the groups spread over
 /// rayon's pool when `par` is parallel (each solve itself sequential).
 pub(crate) fn solve_block(si: &ShiftInvert, rhs: MatMut<'_, f64>, par: Par) {

@@ -399,8 +399,7 @@ fn residuals(
     modes: &Modes,
     par: Par,
 ) -> Vec<f64> {
-    let kp = block::sym_times(k, modes.vectors.as_ref(), par);
-    let mp = block::sym_times(m, modes.vectors.as_ref(), par);
+    let (kp, mp) = block::sym_times_pair(k, m, modes.vectors.as_ref(), par);
     let wmax = modes.omega2.iter().copied().fold(0.0, f64::max);
     // Zero modes have Kφ ≈ 0: measure them against the stiffness scale max |Kii| ‖φ‖.
     let kscale = diagonal(k).iter().fold(0.0f64, |a, b| a.max(b.abs()));

@@ -6,7 +6,7 @@
 //! Rayleigh–Ritz projection on (K, M), which also M-orthonormalises clusters of
 //! repeated frequencies.
 
-use super::block::{add_prod, gram, solve_block, sym_times};
+use super::block::{add_prod, gram, solve_block, sym_times, sym_times_pair};
 use super::lanczos::{Operator, block_lanczos, pseudo_random};
 use super::ritz::{rayleigh_ritz_par, svqb};
 use super::{Modes, default_shift};
@@ -338,11 +338,11 @@ fn deflated_modes(
     let kx = |x: &Mat<f64>| sym_times(k, x.as_ref(), par);
     let mx = |x: &Mat<f64>| sym_times(m, x.as_ref(), par);
     if nz >= count {
-        let (mz, kz) = (mx(&z), kx(&z));
+        let (kz, mz) = sym_times_pair(k, m, z.as_ref(), par);
         let modes = rayleigh_ritz_par(z, mz, kz, kx, mx, count, par)?;
         return Ok((modes, count, si.shift()));
     }
-    let mz = sym_times(m, z.as_ref(), par);
+    let (kz, mz) = sym_times_pair(k, m, z.as_ref(), par);
     let op = Operator {
         si,
         m,
@@ -375,7 +375,6 @@ fn deflated_modes(
     if nz > 0 {
         // P Y = Y − Z C, C = Zᵀ M Y: M P Y = M Y − M Z C, K P Y = K Y − K Z C.
         let c = gram(z.as_ref(), my.as_ref(), par);
-        let kz = kx(&z);
         add_prod(y.as_mut(), z.as_ref(), c.as_ref(), -1.0, par);
         add_prod(my.as_mut(), mz.as_ref(), c.as_ref(), -1.0, par);
         add_prod(ky.as_mut(), kz.as_ref(), c.as_ref(), -1.0, par);
