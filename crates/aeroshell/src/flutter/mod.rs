@@ -276,7 +276,7 @@ impl<'m> FlutterBases<'m> {
         let factor = if strip { 2 } else { 1 };
         let limit = (opts.modes.unwrap_or(opts.max_modes) * factor).min(model.dofs());
         // Every other count of the mode-count loop from the fourth on (27, 60, 120 by
-        // default), so that each basis ends on a count of the loop.
+        // default; × 2 on a strip), so that each basis ends on a count of the loop.
         // Where the largest basis goes dense on a system above the always-dense size, the
         // tridiagonalisation of the whole system dominates and the cost hardly depends on
         // the count (6 × 6 plate, 388 DOFs: 27 modes 12.9 ms, 120 modes 17.5 ms): one
@@ -291,12 +291,25 @@ impl<'m> FlutterBases<'m> {
                     crate::eigen::auto_dense(n, limit, opts.eigen.dense_limit)
                 }
             };
+        // A strip on the sparse path starts one rung higher (120, 240): it keeps only
+        // 15–28 % of its modes (the rest are the harmonics 0, 2n, 3n, …), so 54 modes
+        // held 15 n-wave modes where most points need 18–27, and the Lanczos needs
+        // ≈ count + 230 vectors whatever the count (the clustered tail), so 54 fresh
+        // (45 ms) and the extension to 120 (60 ms) cost more than 120 fresh (75 ms;
+        // 976-DOF strip, one core). Seed Figs. 8 and 10 at θ = 0, 40, 80° (114 strip
+        // models, one thread): 28.5 → 22.6 s, β_cr within 2.5e-4 (the loop's 1e-3),
+        // the same points converged.
+        let skip = if strip && n > opts.eigen.dense_limit {
+            5
+        } else {
+            3
+        };
         let mut sizes: Vec<usize> = if opts.modes.is_some() || dense {
             Vec::new()
         } else {
             result::mode_counts(opts, usize::MAX)
                 .into_iter()
-                .skip(3)
+                .skip(skip)
                 .step_by(2)
                 .map(|c| (c * factor).min(limit))
                 .collect()
