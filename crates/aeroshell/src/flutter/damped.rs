@@ -116,14 +116,20 @@ pub fn damped_boundary(
     tol: f64,
     trusted: usize,
 ) -> Result<DampedBoundary> {
-    // A root s = σ + iω grows when σ > 0 beyond round-off: 2σω (the Im λ of an
-    // undamped root with that growth) above the undamped search's threshold on
-    // complex branches, 10⁻⁷ max ω². Below it, near-degenerate modes give growth
-    // rates that are round-off of the reduced system, not flutter.
-    let w2max = omega2.iter().copied().fold(0.0, f64::max);
+    // A root s = σ + iω grows when σ > 0 beyond round-off: σ above 10⁻¹⁰ of the
+    // basis's largest natural frequency. Roots without any damping (in-plane modes
+    // under aerodynamic damping only) come out of the balanced QR with |σ| ≤ 3e-16
+    // ω_max (SS plate, 120 modes), so they never count. The threshold must stay far
+    // below the growth near a boundary, which is O(ζω) when small modal damping
+    // destabilises (Ziegler–Bolotin): the former test 2σω > 10⁻⁷ max ω² hid growth up
+    // to σ/ω = 5e-8 (ω_max/ω)², so the boundary rose by ≈ 2.5e-8/ζ relative on two
+    // modes and by 2.4 % (ζ = 1e-3) and 12 % (ζ = 1e-4) on the SS plate's 90 modes,
+    // back to the undamped β as ζ → 0 against Routh–Hurwitz
+    // (tests/flutter.rs, `*_routh_hurwitz*`, `ss_plate_small_modal_damping*`).
+    let wmax = omega2.iter().copied().fold(0.0, f64::max).max(0.0).sqrt();
     let unstable = |b: f64| -> Result<bool> {
-        let (re, im) = growth(omega2, ka, c0, flow, b, trusted)?;
-        Ok(re > 0.0 && 2.0 * re * im > 1e-7 * w2max)
+        let (re, _) = growth(omega2, ka, c0, flow, b, trusted)?;
+        Ok(re > 1e-10 * wmax)
     };
     let mut probes: Vec<f64> = (1..=256).map(|k| beta_max * k as f64 / 256.0).collect();
     for c in undamped {
@@ -143,7 +149,7 @@ pub fn damped_boundary(
         }
         lo = b;
     }
-    let eq16 = eq16_boundary(omega2, ka, c0, flow, &probes)?;
+    let eq16 = eq16_boundary(omega2, ka, c0, flow, &probes, tol)?;
     let Some(mut hi) = hit else {
         return Ok(DampedBoundary {
             beta: None,
@@ -165,27 +171,39 @@ pub fn damped_boundary(
     })
 }
 
-/// Seed eq. 16: first probe where some complex ω² has Im² / Re ≥ (μ c)², c = mean
-/// diagonal of C̄0 (= 1/I0 for purely transverse modes).
+/// Seed eq. 16: first β where some complex ω² has Im² / Re ≥ (μ c)², c = mean
+/// diagonal of C̄0 (= 1/I0 for purely transverse modes): the first probe where it
+/// holds, refined by bisection to `tol` from the probe before it (unrefined, the
+/// estimate was up to a probe spacing, β_max / 256, high: 1.3 % on two modes).
 fn eq16_boundary(
     omega2: &[f64],
     ka: MatRef<'_, f64>,
     c0: MatRef<'_, f64>,
     flow: &Flow,
     probes: &[f64],
+    tol: f64,
 ) -> Result<Option<f64>> {
     let n = omega2.len();
     let c = (0..n).map(|i| c0[(i, i)]).sum::<f64>() / n as f64;
-    for &b in probes {
+    let holds = |b: f64| -> Result<bool> {
         let g = flow.damping.map_or(0.0, |d: AeroDamping| d.mu(b)) * c;
         let lam = eigenvalues(omega2, ka, b)?;
         let scale = lam.iter().map(|z| z.norm()).fold(0.0, f64::max);
-        if lam
+        Ok(lam
             .iter()
-            .any(|z| z.im.abs() > 1e-7 * scale && z.re > 0.0 && z.im * z.im / z.re >= g * g)
-        {
-            return Ok(Some(b));
+            .any(|z| z.im.abs() > 1e-7 * scale && z.re > 0.0 && z.im * z.im / z.re >= g * g))
+    };
+    let mut lo = 0.0;
+    for &b in probes {
+        if holds(b)? {
+            let mut hi = b;
+            while hi - lo > tol * hi {
+                let mid = 0.5 * (lo + hi);
+                if holds(mid)? { hi = mid } else { lo = mid }
+            }
+            return Ok(Some(hi));
         }
+        lo = b;
     }
     Ok(None)
 }

@@ -11,10 +11,13 @@
 //!   Fourier series, free vibration per (m, n) and flutter by Galerkin over m;
 //! - [`ritz_plate`]: Ritz for rectangular plates with a general laminate, free vibration and
 //!   flutter at any flow angle;
+//! - [`damping`]: Routh–Hurwitz for two-mode damped systems, closed-form and first-order
+//!   limits of the damped boundary as the damping vanishes;
 //! - [`numerics`]: Gauss–Legendre, bubble-weighted Jacobi bases, eigen-solvers and the
 //!   undamped coalescence search shared by the Ritz modules.
 
 pub mod cylinder;
+pub mod damping;
 pub mod navier;
 pub mod numerics;
 pub mod ritz_panel;
