@@ -4,9 +4,9 @@
 use super::reference::Wall;
 use super::reference::ritz_shell::{ShellGeom, shell_flutter_beta, shell_frequencies};
 use super::support::*;
-use aeroshell::eigen::EigenOptions;
+use aeroshell::eigen::{EigenInfo, EigenOptions, Modes};
 use aeroshell::flutter::{Flow, FlutterOptions, min_over_n};
-use aeroshell::harmonic::dominant_harmonic;
+use aeroshell::harmonic::{HarmonicTable, candidate_harmonics, dominant_harmonic};
 use aeroshell::laminate::Laminate;
 use aeroshell::mesh::{Boundary, EdgeCondition};
 use aeroshell::{CircumferentialModel, Geometry, Model, ModelOptions};
@@ -237,4 +237,226 @@ fn clamped_and_laminated_cylinder_flutter_matches_ritz() {
             assert!(rel(fe, rb) < 5e-3, "{name} n = {n}: FE {fe} Ritz {rb}");
         }
     }
+}
+
+/// Circumferential waves of the angle-ply comparisons: the cylinder's lowest-frequency
+/// family, so that three n-wave pairs lie among the full mesh's lowest 110 modes (n = 4 on
+/// an 8-element strip gives the same 10 × 32 full mesh, but only one of its n-wave pairs
+/// lies among the lowest 150).
+const AP_N: usize = 8;
+/// Elements across the cyclic strip's one wave; the full mesh has AP_N × as many (32).
+const AP_STRIP_NY: usize = 4;
+/// n-wave modes (three pairs) in the flutter bases compared.
+const AP_MODES: usize = 6;
+
+/// The seed's graphite-epoxy cylinder (E1 = 20e6, E2 = 1.4e6, G12 = 0.8e6, ν12 = 0.3,
+/// ρ = 0.148e-3; L = 40, R = 20, h = 0.04, simply supported) with a [0/±45/90]s wall
+/// (D16, D26 ≠ 0: helical modes), nx = 10, n = AP_N.
+fn angle_ply_cylinder(circumferential: CircumferentialModel, ny: Option<usize>) -> Model {
+    use aeroshell::laminate::Material;
+    let ge = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
+    Model::new(
+        Geometry::Cylinder {
+            length: 40.0,
+            radius: 20.0,
+        },
+        Laminate::from_layup(ge, "[0/±45/90]s", 0.04, &[]).unwrap(),
+        Boundary::all(EdgeCondition::SimplySupported),
+        ModelOptions {
+            n: Some(AP_N),
+            nx: Some(10),
+            ny,
+            circumferential,
+            ..Default::default()
+        },
+    )
+    .unwrap()
+}
+
+/// The lowest `AP_MODES` elastic modes of `m` (out of `count`) for which `share` gives
+/// their share of harmonic n, with those shares.
+fn n_wave_basis(
+    m: &Model,
+    count: usize,
+    share: impl Fn(&[f64]) -> Option<f64>,
+) -> (Modes, EigenInfo, Vec<f64>) {
+    let (all, info) = m.modes(count, &EigenOptions::default()).unwrap();
+    let mut keep = Vec::new();
+    let mut shares = Vec::new();
+    for i in 0..all.len() {
+        let q: Vec<f64> = all.vectors.col(i).iter().copied().collect();
+        if keep.len() < AP_MODES
+            && all.omega2[i] > 1e-6 * all.omega2[all.len() - 1]
+            && let Some(s) = share(&q)
+        {
+            keep.push(i);
+            shares.push(s);
+        }
+    }
+    assert_eq!(keep.len(), AP_MODES, "too few n-wave modes among {count}");
+    let modes = Modes {
+        omega2: keep.iter().map(|&i| all.omega2[i]).collect(),
+        vectors: faer::Mat::from_fn(all.vectors.nrows(), keep.len(), |r, c| {
+            all.vectors[(r, keep[c])]
+        }),
+    };
+    (modes, info, shares)
+}
+
+/// The cyclic strip (one wave, AP_STRIP_NY elements) with its lowest `AP_MODES` n-wave
+/// modes: those whose dominant multiple of n is n (the flutter basis's own rule).
+fn angle_ply_strip() -> (Model, Modes, EigenInfo) {
+    let m = angle_ply_cylinder(CircumferentialModel::CyclicStrip, Some(AP_STRIP_NY));
+    let table = HarmonicTable::new(&m, &candidate_harmonics(AP_N));
+    let (modes, info, _) = n_wave_basis(&m, 24, |q| (table.dominant(q) == AP_N).then_some(1.0));
+    (m, modes, info)
+}
+
+/// The full 2π mesh (AP_N × AP_STRIP_NY elements: the strip's mesh AP_N times) with its
+/// lowest `AP_MODES` n-wave modes: those whose dominant harmonic among 0 … 16 (the mesh's
+/// Nyquist) is n, and their shares of it.
+fn angle_ply_full() -> (Model, Modes, EigenInfo, Vec<f64>) {
+    let m = angle_ply_cylinder(CircumferentialModel::Full, Some(AP_N * AP_STRIP_NY));
+    let ks: Vec<usize> = (0..=AP_N * AP_STRIP_NY / 2).collect();
+    let table = HarmonicTable::new(&m, &ks);
+    let (modes, info, shares) = n_wave_basis(&m, 112, |q| {
+        let c = table.content(q);
+        let best = (0..ks.len())
+            .max_by(|&a, &b| c[a].total_cmp(&c[b]))
+            .unwrap();
+        (ks[best] == AP_N).then_some(c[best])
+    });
+    (m, modes, info, shares)
+}
+
+/// The cyclic strip is exact for an angle-ply wall: the full 2π mesh is the strip's mesh
+/// repeated AP_N times, so its modes that repeat every 2π/n (harmonics 0, n, 2n, …, helical
+/// or not) solve the strip's periodic problem on the same elements. The lowest AP_MODES
+/// n-wave natural frequencies of the two models, pairs (a mode and its rotation) on both,
+/// agree to round-off: 1e-8 relative (measured ≈ 1e-14; the eigen-solver's residuals are
+/// ≈ 1e-10, and the frequency error is quadratic in them). The full mesh's n-wave modes
+/// carry > 99 % of their norm in harmonic n (4 elements per wave).
+#[test]
+fn cyclic_strip_matches_full_mesh_for_angle_ply_frequencies() {
+    let ((_, strip, _), (_, full, _, shares)) = (angle_ply_strip(), angle_ply_full());
+    let (fs, ff) = (strip.frequencies(), full.frequencies());
+    println!("cyclic strip {fs:?}\nfull mesh    {ff:?}\nshares of n  {shares:?}");
+    for k in 0..AP_MODES / 2 {
+        for f in [&fs, &ff] {
+            assert!(rel(f[2 * k + 1], f[2 * k]) < 1e-8, "pair {k}: {f:?}");
+        }
+    }
+    for (a, b) in fs.iter().zip(&ff) {
+        assert!(rel(*a, *b) < 1e-8, "strip {fs:?} full {ff:?}");
+    }
+    assert!(shares.iter().all(|&s| s > 0.99), "{shares:?}");
+}
+
+/// The damped boundary of the angle-ply cylinder (modal damping ζ = 0.005, no aerodynamic
+/// damping) is the same on the cyclic strip and on the full mesh, each on its lowest
+/// AP_MODES n-wave modes (`flutter_with_modes`, fixed count): equal bases up to the
+/// arbitrary rotation within each pair, so the same β within 2e-6 (each bisection stops
+/// within the refine tolerance 1e-6 above the same crossing; measured 1e-14) and the same
+/// frequency. The full model's own basis would not do: it holds every harmonic (there is
+/// no n to filter on) and every helical pair flutters, so its damped boundary is that of
+/// whichever harmonic first outgrows its damping (measured: β = 3.3 on its lowest 40
+/// modes, from harmonics above n, against 19.64 for n = 8).
+#[test]
+fn cyclic_strip_matches_full_mesh_for_angle_ply_damped_boundary() {
+    let flow = Flow {
+        damping_ratio: 0.005,
+        ..Default::default()
+    };
+    let opts = FlutterOptions {
+        modes: Some(AP_MODES),
+        ..Default::default()
+    };
+    let damped = |(m, modes, info): (Model, Modes, EigenInfo)| {
+        m.flutter_with_modes(&modes, info, &flow, &opts)
+            .unwrap()
+            .damped
+            .unwrap()
+    };
+    let (full, modes, info, _) = angle_ply_full();
+    let (s, f) = (damped(angle_ply_strip()), damped((full, modes, info)));
+    println!("damped boundary: cyclic strip {s:?}\nfull mesh {f:?}");
+    let (bs, bf) = (s.beta.unwrap(), f.beta.unwrap());
+    assert!(rel(bs, bf) < 2e-6, "strip {bs} full {bf}");
+    assert!(rel(s.omega.unwrap(), f.omega.unwrap()) < 1e-6);
+}
+
+/// formulation.md, "Angle-ply walls: helical modes". Undamped, the cyclic strip's lowest
+/// n-wave pair of the angle-ply cylinder turns complex at any β > 0 with Im λ ∝ β: at
+/// β = 1e-3 and 2e-3 × the symmetric strip's β_cr, Im λ / β of Ω² + βK̄a (faer's dense
+/// eigenvalues) equals the first-order value √(−((B11 − B22)/2)² − B12 B21) of the pair's
+/// 2 × 2 block B of K̄a within 1e-3 (the O(β) correction), far above round-off; the
+/// undamped search opens its first interval on that pair below those β. The symmetric
+/// strip (same nx, default ny) cannot represent helical modes: its reduced eigenvalues are
+/// real at those β and its boundary is a finite coalescence (converged in mode count).
+#[test]
+fn angle_ply_pair_is_a_travelling_wave_on_the_cyclic_strip_only() {
+    use aeroshell::flutter::ModalBasis;
+    let sym = angle_ply_cylinder(CircumferentialModel::SymmetricStrip, None);
+    let r = sym
+        .flutter(&Flow::default(), &FlutterOptions::default())
+        .unwrap();
+    let beta_sym = r
+        .beta_cr
+        .expect("a finite coalescence on the symmetric strip");
+    assert!(r.info.converged, "{:?}", r.info.history);
+    let eig = |omega2: &[f64], ka: &faer::Mat<f64>, beta: f64| {
+        let n = omega2.len();
+        faer::Mat::from_fn(n, n, |i, j| {
+            beta * ka[(i, j)] + if i == j { omega2[i] } else { 0.0 }
+        })
+        .eigenvalues()
+        .unwrap()
+    };
+    let (strip, modes, info) = angle_ply_strip();
+    let red = ModalBasis::new(&strip, &modes)
+        .unwrap()
+        .reduced(&Flow::default());
+    let (w2, b) = (red.omega2(), &red.ka);
+    let first_order = (-(0.25 * (b[(0, 0)] - b[(1, 1)]).powi(2)) - b[(0, 1)] * b[(1, 0)]).sqrt();
+    let (sym_modes, _) = sym.modes(40, &EigenOptions::default()).unwrap();
+    let sym_red = ModalBasis::new(&sym, &sym_modes)
+        .unwrap()
+        .reduced(&Flow::default());
+    for beta in [1e-3 * beta_sym, 2e-3 * beta_sym] {
+        let lam = eig(w2, b, beta);
+        let pair = lam
+            .iter()
+            .min_by(|x, y| (x.re - w2[0]).abs().total_cmp(&(y.re - w2[0]).abs()))
+            .unwrap();
+        let slope = pair.im.abs() / beta;
+        println!(
+            "beta {beta:.4e}: lowest pair Im lambda / beta {slope:.6e} (first order {first_order:.6e}), growth {:.3e} 1/s",
+            pair.sqrt().im.abs()
+        );
+        assert!(pair.im.abs() > 1e-9 * w2[0]);
+        assert!(rel(slope, first_order) < 1e-3);
+        let sym_lam = eig(sym_red.omega2(), &sym_red.ka, beta);
+        assert!(
+            sym_lam.iter().all(|z| z.im.abs() <= 1e-12 * z.norm()),
+            "symmetric strip complex at {beta}: {sym_lam:?}"
+        );
+    }
+    let cyc = strip
+        .flutter_with_modes(
+            &modes,
+            info,
+            &Flow::default(),
+            &FlutterOptions {
+                modes: Some(AP_MODES),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+    let first = &cyc.coalescences[0];
+    println!(
+        "symmetric strip beta_cr {beta_sym:.4} ({:?}); cyclic strip first interval {:?} at {:.3e}",
+        r.coalescing_modes, first.modes, first.beta_onset
+    );
+    assert_eq!(first.modes, (1, 2));
+    assert!(first.beta_onset < 1e-3 * beta_sym);
 }
