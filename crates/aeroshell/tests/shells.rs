@@ -460,3 +460,34 @@ fn angle_ply_pair_is_a_travelling_wave_on_the_cyclic_strip_only() {
     assert_eq!(first.modes, (1, 2));
     assert!(first.beta_onset < 1e-3 * beta_sym);
 }
+
+/// A fixed mode count on a strip is that many n-wave modes: the strip's natural modes
+/// also hold other harmonics (the angle-ply cyclic strip kept 4 n-wave modes of the 24
+/// that twice the count gives), so the basis grows until the count is kept instead of
+/// running on fewer modes than asked for.
+#[test]
+fn fixed_mode_count_on_a_strip_keeps_that_many_n_wave_modes() {
+    for (circ, count) in [
+        (CircumferentialModel::CyclicStrip, 12),
+        (CircumferentialModel::SymmetricStrip, 20),
+    ] {
+        let ny = (circ == CircumferentialModel::CyclicStrip).then_some(AP_STRIP_NY);
+        let m = angle_ply_cylinder(circ, ny);
+        let r = m
+            .flutter(
+                &Flow::default(),
+                &FlutterOptions {
+                    modes: Some(count),
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+        println!(
+            "{circ:?}: {} modes used, {} other harmonics left out",
+            r.info.modes_used,
+            r.info.other_harmonic_modes.len()
+        );
+        assert_eq!(r.info.modes_used, count, "{circ:?}");
+        assert!(!r.info.other_harmonic_modes.is_empty());
+    }
+}

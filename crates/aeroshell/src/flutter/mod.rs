@@ -345,7 +345,39 @@ impl<'m> FlutterBases<'m> {
                     }
                     None => self.model.modes(self.sizes[k], &self.opts.eigen)?,
                 };
-                let modal = ModalBasis::new(self.model, &modes)?;
+                let (mut modes, mut info) = (modes, info);
+                let mut modal = ModalBasis::new(self.model, &modes);
+                // A fixed count on a strip means that many n-wave modes: while the
+                // natural modes hold fewer (the other harmonics are left out), compute
+                // more, scaled by the share kept so far (a [0/±45/90]s strip kept 4 of
+                // its first 24). Fewer than 2 kept is the same shortfall.
+                if let Some(want) = self.opts.modes {
+                    let dofs = self.model.dofs();
+                    loop {
+                        let kept = match &modal {
+                            Ok(b) => b.len(),
+                            Err(Error::Invalid { key, .. }) if key == "modes.count" => 0,
+                            Err(_) => break,
+                        };
+                        if kept >= want || modes.len() >= dofs {
+                            break;
+                        }
+                        let next = match kept {
+                            0 => 4 * modes.len(),
+                            _ => (modes.len() * want).div_ceil(kept) + 8,
+                        };
+                        let next = next.max(2 * modes.len()).min(dofs);
+                        (modes, info) = if info.method == crate::eigen::EigenMethod::Sparse
+                            && info.max_residual <= EXTEND_MAX_RESIDUAL
+                        {
+                            self.model.modes_extending(next, &self.opts.eigen, &modes)?
+                        } else {
+                            self.model.modes(next, &self.opts.eigen)?
+                        };
+                        modal = ModalBasis::new(self.model, &modes);
+                    }
+                }
+                let modal = modal?;
                 Ok(Basis { modes, info, modal })
             })
             .as_ref()
