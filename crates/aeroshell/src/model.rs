@@ -6,6 +6,7 @@ use crate::assembly::{DofMap, Pattern};
 use crate::eigen::{EigenInfo, EigenOptions, Modes, modes};
 use crate::element::{NODE_DOFS, element_matrices};
 use crate::error::{Error, Result, positive};
+use crate::harmonic::{HarmonicTable, candidate_harmonics};
 use crate::laminate::Laminate;
 use crate::mesh::{Boundary, EdgeCondition, Mesh};
 use crate::surface::{
@@ -234,6 +235,7 @@ pub struct Model {
     k: SparseColMat<usize, f64>,
     m: SparseColMat<usize, f64>,
     aero: OnceLock<AeroOperators>,
+    harmonics: OnceLock<Option<HarmonicTable>>,
 }
 
 impl Model {
@@ -344,6 +346,7 @@ impl Model {
             k,
             m,
             aero: OnceLock::new(),
+            harmonics: OnceLock::new(),
         })
     }
 
@@ -404,6 +407,28 @@ impl Model {
             });
             AeroOperators { k1, k2, kc, c0 }
         })
+    }
+
+    /// On an n-wave strip (symmetric or cyclic) of a shell of revolution, n and the
+    /// quadrature that weighs a field's harmonics 0, n, … 6n, tabulated on first use
+    /// (every basis of the model classifies its modes with it); `None` otherwise.
+    pub(crate) fn strip_harmonics(&self) -> Option<(usize, &HarmonicTable)> {
+        let n = match (
+            self.geometry.is_revolution(),
+            self.options.circumferential,
+            self.options.n,
+        ) {
+            (
+                true,
+                CircumferentialModel::SymmetricStrip | CircumferentialModel::CyclicStrip,
+                Some(n),
+            ) => n,
+            _ => return None,
+        };
+        self.harmonics
+            .get_or_init(|| Some(HarmonicTable::new(self, &candidate_harmonics(n))))
+            .as_ref()
+            .map(|t| (n, t))
     }
 
     /// The lowest `count` natural modes (1 ≤ `count` ≤ [`Model::dofs`]; the residual

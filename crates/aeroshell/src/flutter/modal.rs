@@ -7,8 +7,7 @@ use crate::aero::flow_stiffness;
 use crate::assembly::spmm;
 use crate::eigen::Modes;
 use crate::error::{Error, Result};
-use crate::harmonic::{HarmonicTable, candidate_harmonics};
-use crate::model::{CircumferentialModel, Model};
+use crate::model::Model;
 use faer::Mat;
 use std::sync::Arc;
 
@@ -90,24 +89,14 @@ impl ModalBasis {
         let mut dropped = Vec::new();
         let mut rigid_w = 0;
         let mut other_harmonics = Vec::new();
-        let strip_n = match (
-            model.geometry().is_revolution(),
-            model.options().circumferential,
-            model.options().n,
-        ) {
-            (
-                true,
-                CircumferentialModel::SymmetricStrip | CircumferentialModel::CyclicStrip,
-                Some(n),
-            ) => Some(n),
-            _ => None,
-        };
-        let table = strip_n.map(|n| (n, HarmonicTable::new(model, &candidate_harmonics(n))));
+        let family = model
+            .strip_harmonics()
+            .map(|(n, table)| (n, table.dominant_many(modes.vectors.as_ref())));
         for (i, &w2) in modes.omega2.iter().enumerate() {
             let col = || -> Vec<f64> { modes.vectors.col(i).iter().copied().collect() };
-            if let Some((n, table)) = &table
+            if let Some((n, family)) = &family
                 && w2 >= 1e-7 * wmax
-                && table.dominant(&col()) != *n
+                && family[i] != *n
             {
                 other_harmonics.push(i);
                 continue;
