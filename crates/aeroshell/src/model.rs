@@ -1,7 +1,7 @@
 //! `Model`: a meshed, constrained structure with its assembled operators, ready for
 //! `modes()` and `flutter()`.
 
-use crate::aero::{AeroOperators, aero_element};
+use crate::aero::{AeroOperators, AeroWBlock, aero_element};
 use crate::assembly::{DofMap, Pattern};
 use crate::eigen::{EigenInfo, EigenOptions, Modes, modes};
 use crate::element::{NODE_DOFS, element_matrices};
@@ -14,7 +14,7 @@ use crate::surface::{
 };
 use faer::sparse::SparseColMat;
 use std::f64::consts::PI;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 /// The structure's reference surface, with the case file's names.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -235,6 +235,7 @@ pub struct Model {
     k: SparseColMat<usize, f64>,
     m: SparseColMat<usize, f64>,
     aero: OnceLock<AeroOperators>,
+    aero_w: OnceLock<Arc<AeroWBlock>>,
     harmonics: OnceLock<Option<HarmonicTable>>,
 }
 
@@ -346,6 +347,7 @@ impl Model {
             k,
             m,
             aero: OnceLock::new(),
+            aero_w: OnceLock::new(),
             harmonics: OnceLock::new(),
         })
     }
@@ -406,6 +408,19 @@ impl Model {
                 )
             });
             AeroOperators { k1, k2, kc, c0 }
+        })
+    }
+
+    /// The w–w blocks of the aerodynamic operators, for the modal projections (shared
+    /// by every basis of the model), assembled on first use.
+    pub(crate) fn aero_w_block(&self) -> &Arc<AeroWBlock> {
+        self.aero_w.get_or_init(|| {
+            Arc::new(AeroWBlock::new(
+                self.surface.as_ref(),
+                &self.mesh,
+                &self.dofs,
+                self.order,
+            ))
         })
     }
 

@@ -26,6 +26,24 @@ pub struct AeroOperators {
 
 /// Element versions of (K1, K2, Kc, C0), each 48 × 48 column-major with entries on w DOFs only.
 pub fn aero_element(surface: &dyn Surface, rect: &Rect, order: usize) -> [Vec<f64>; 4] {
+    aero_blocks(surface, rect, order).map(|b| {
+        let mut out = vec![0.0; 48 * 48];
+        for i in 0..16 {
+            for j in 0..16 {
+                out[dof(j / 4, FIELD_W, j % 4) * 48 + dof(i / 4, FIELD_W, i % 4)] = b[(i, j)];
+            }
+        }
+        out
+    })
+}
+
+/// The w–w blocks of [`aero_element`]: entry (i, j) couples the element's w terms
+/// i = 4 node + k and j (the order of [`shape_jets`]).
+pub(crate) fn aero_blocks(
+    surface: &dyn Surface,
+    rect: &Rect,
+    order: usize,
+) -> [SMatrix<f64, 16, 16>; 4] {
     let (h1, h2) = rect.size();
     let rule = gauss_legendre(order);
     let mut blocks = [SMatrix::<f64, 16, 16>::zeros(); 4];
@@ -44,15 +62,7 @@ pub fn aero_element(surface: &dyn Surface, rect: &Rect, order: usize) -> [Vec<f6
             blocks[3].ger(w, &n, &n, 1.0);
         }
     }
-    blocks.map(|b| {
-        let mut out = vec![0.0; 48 * 48];
-        for i in 0..16 {
-            for j in 0..16 {
-                out[dof(j / 4, FIELD_W, j % 4) * 48 + dof(i / 4, FIELD_W, i % 4)] = b[(i, j)];
-            }
-        }
-        out
-    })
+    blocks
 }
 
 /// The β-free aerodynamic stiffness per unit β for flow angle ψ (degrees):

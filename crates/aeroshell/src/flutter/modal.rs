@@ -1,15 +1,14 @@
 //! Normal-modes reduction: K̄a = Φᵀ Ka Φ per unit β, C̄0 = Φᵀ C0 Φ per unit μ, Ω² (seed eq. 14–15).
 
 use super::Flow;
-use crate::aero::flow_coefficients;
 #[cfg(doc)]
 use crate::aero::flow_stiffness;
-use crate::assembly::spmm;
+use crate::aero::{AeroOperator, AeroWBlock, flow_coefficients};
 use crate::eigen::Modes;
 use crate::error::{Error, Result};
 use crate::model::Model;
 use faer::Mat;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// Which natural modes a basis keeps, and their shapes; shared (not copied) by the
 /// reductions of every flow.
@@ -31,19 +30,14 @@ pub struct KeptModes {
 /// The flow-independent part of the reduction: the kept modes and the projections
 /// K̄1 = Φᵀ K1 Φ, K̄2 = Φᵀ K2 Φ, K̄c = Φᵀ Kc Φ, C̄0 = Φᵀ C0 Φ, so that the reduced
 /// system of any flow is K̄a = cos ψ K̄1 + sin ψ K̄2 + c K̄c without touching the
-/// finite-element DOFs again (a flow-angle sweep reuses it).
+/// finite-element DOFs again (a flow-angle sweep reuses it). Each projection is formed
+/// on first use (a flow along α1 without curvature correction or damping needs K̄1
+/// only) and then shared by every flow and clone.
 #[derive(Debug, Clone)]
 pub struct ModalBasis {
     /// The kept modes.
     pub modes: Arc<KeptModes>,
-    /// Φᵀ K1 Φ (flow along α1).
-    pub k1: Mat<f64>,
-    /// Φᵀ K2 Φ (flow along α2).
-    pub k2: Mat<f64>,
-    /// Φᵀ Kc Φ (curvature correction).
-    pub kc: Mat<f64>,
-    /// Φᵀ C0 Φ per unit μ.
-    pub c0: Mat<f64>,
+    projections: Arc<Projections>,
 }
 
 /// The reduced aeroelastic system of one flow on the kept modes.
@@ -53,8 +47,22 @@ pub struct Reduced {
     pub modes: Arc<KeptModes>,
     /// Φᵀ Ka Φ per unit β (non-symmetric).
     pub ka: Mat<f64>,
-    /// Φᵀ C0 Φ per unit μ.
-    pub c0: Mat<f64>,
+    projections: Arc<Projections>,
+}
+
+/// Φᵀ A Φ of the four aerodynamic operators (in [`AeroOperator`] order) on the kept
+/// modes, each computed on first use.
+#[derive(Debug)]
+struct Projections {
+    operators: Arc<AeroWBlock>,
+    modes: Arc<KeptModes>,
+    done: [OnceLock<Mat<f64>>; 4],
+}
+
+impl Projections {
+    fn get(&self, op: AeroOperator) -> &Mat<f64> {
+        self.done[op as usize].get_or_init(|| self.operators.project(op, self.modes.phi.as_ref()))
+    }
 }
 
 impl Reduced {
@@ -75,6 +83,10 @@ impl Reduced {
     /// True when no mode is kept.
     pub fn is_empty(&self) -> bool {
         self.modes.omega2.is_empty()
+    }
+    /// Φᵀ C0 Φ per unit μ (computed on first use).
+    pub fn c0(&self) -> &Mat<f64> {
+        self.projections.get(AeroOperator::C0)
     }
 }
 
@@ -123,38 +135,70 @@ impl ModalBasis {
                 "large enough to keep at least 2 elastic modes",
             ));
         }
-        let ops = model.aero_operators();
         let phi = Mat::from_fn(modes.vectors.nrows(), kept.len(), |r, c| {
             modes.vectors[(r, kept[c])]
         });
-        let project = |a| phi.transpose() * spmm(a, phi.as_ref());
+        let modes = Arc::new(KeptModes {
+            omega2: kept.iter().map(|&i| modes.omega2[i]).collect(),
+            kept,
+            dropped,
+            other_harmonics,
+            phi,
+        });
         Ok(Self {
-            k1: project(&ops.k1),
-            k2: project(&ops.k2),
-            kc: project(&ops.kc),
-            c0: project(&ops.c0),
-            modes: Arc::new(KeptModes {
-                omega2: kept.iter().map(|&i| modes.omega2[i]).collect(),
-                kept,
-                dropped,
-                other_harmonics,
-                phi,
+            projections: Arc::new(Projections {
+                operators: Arc::clone(model.aero_w_block()),
+                modes: Arc::clone(&modes),
+                done: Default::default(),
             }),
+            modes,
         })
     }
 
     /// The reduced system for `flow`: K̄a = cos ψ K̄1 + sin ψ K̄2 + c K̄c with the
-    /// coefficients of [`flow_stiffness`].
+    /// coefficients of [`flow_stiffness`]. A term whose coefficient is zero (sin ψ at
+    /// ψ = 0, c without the curvature correction) is left out, unprojected.
     pub fn reduced(&self, flow: &Flow) -> Reduced {
         let [c1, c2, cc] = flow_coefficients(flow.flow_angle_deg, flow.curvature_mach);
+        let terms: Vec<(f64, &Mat<f64>)> = [
+            (c1, AeroOperator::K1),
+            (c2, AeroOperator::K2),
+            (cc, AeroOperator::Kc),
+        ]
+        .into_iter()
+        .filter(|&(c, _)| c != 0.0)
+        .map(|(c, op)| (c, self.projections.get(op)))
+        .collect();
         let n = self.len();
         Reduced {
             modes: Arc::clone(&self.modes),
+            // Summed left to right as c1 K̄1 + c2 K̄2 + cc K̄c.
             ka: Mat::from_fn(n, n, |i, j| {
-                c1 * self.k1[(i, j)] + c2 * self.k2[(i, j)] + cc * self.kc[(i, j)]
+                terms
+                    .iter()
+                    .map(|&(c, a)| c * a[(i, j)])
+                    .reduce(|s, t| s + t)
+                    .unwrap_or(0.0)
             }),
-            c0: self.c0.clone(),
+            projections: Arc::clone(&self.projections),
         }
+    }
+
+    /// Φᵀ K1 Φ, flow along α1 (computed on first use, as are the others).
+    pub fn k1(&self) -> &Mat<f64> {
+        self.projections.get(AeroOperator::K1)
+    }
+    /// Φᵀ K2 Φ, flow along α2.
+    pub fn k2(&self) -> &Mat<f64> {
+        self.projections.get(AeroOperator::K2)
+    }
+    /// Φᵀ Kc Φ, the curvature correction.
+    pub fn kc(&self) -> &Mat<f64> {
+        self.projections.get(AeroOperator::Kc)
+    }
+    /// Φᵀ C0 Φ per unit μ.
+    pub fn c0(&self) -> &Mat<f64> {
+        self.projections.get(AeroOperator::C0)
     }
 
     /// ω² of the kept modes.

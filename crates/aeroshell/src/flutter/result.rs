@@ -341,7 +341,7 @@ pub(super) fn finish(
     let damped = if flow.damping.is_some() || flow.damping_ratio > 0.0 {
         // The whole basis, with roots that live on its untrusted top ignored (they give
         // truncation artefacts here as they do undamped).
-        let c0 = sub(&red.c0, n);
+        let c0 = sub(red.c0(), n);
         Some(damped_boundary(
             &red.modes.omega2[..n],
             ka.as_ref(),
