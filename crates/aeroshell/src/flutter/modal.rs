@@ -214,3 +214,58 @@ impl ModalBasis {
         self.modes.omega2.is_empty()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::eigen::EigenOptions;
+    use crate::flutter::AeroDamping;
+    use crate::laminate::{Laminate, Material};
+    use crate::mesh::{Boundary, EdgeCondition};
+    use crate::model::{Geometry, ModelOptions};
+
+    /// A flow along α1 without curvature correction or damping projects K1 only; a
+    /// flow with every term adds them in the order of `c1 K̄1 + c2 K̄2 + cc K̄c`.
+    #[test]
+    fn projections_are_formed_when_a_flow_needs_them() {
+        let alu = Material::isotropic(10.0e6, 0.3, 2.588e-4).unwrap();
+        let model = Model::new(
+            Geometry::CylindricalPanel {
+                length: 10.0,
+                width: 8.0,
+                radius: 20.0,
+            },
+            Laminate::single(alu, 0.1).unwrap(),
+            Boundary::all(EdgeCondition::SimplySupported),
+            ModelOptions {
+                nx: Some(4),
+                ny: Some(4),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let (modes, _) = model.modes(12, &EigenOptions::default()).unwrap();
+        let basis = ModalBasis::new(&model, &modes).unwrap();
+        let formed = |b: &ModalBasis| b.projections.done.each_ref().map(|d| d.get().is_some());
+        assert_eq!(formed(&basis), [false; 4]);
+        let red = basis.reduced(&Flow::default());
+        assert_eq!(formed(&basis), [true, false, false, false]);
+        assert_eq!(red.ka, *basis.k1());
+        let flow = Flow {
+            flow_angle_deg: 30.0,
+            curvature_mach: Some(2.0),
+            damping: Some(AeroDamping::Mu(0.1)),
+            damping_ratio: 0.0,
+        };
+        let red = basis.reduced(&flow);
+        assert_eq!(formed(&basis), [true, true, true, false]);
+        let [c1, c2, cc] = flow_coefficients(30.0, Some(2.0));
+        let n = basis.len();
+        let ka = Mat::from_fn(n, n, |i, j| {
+            c1 * basis.k1()[(i, j)] + c2 * basis.k2()[(i, j)] + cc * basis.kc()[(i, j)]
+        });
+        assert_eq!(red.ka, ka);
+        assert!(red.c0().norm_l2() > 0.0);
+        assert_eq!(formed(&basis), [true; 4]);
+    }
+}
