@@ -1,11 +1,12 @@
 //! `Model`: a meshed, constrained structure with its assembled operators, ready for
 //! `modes()` and `flutter()`.
 
-use crate::aero::{AeroOperators, aero_element};
+use crate::aero::{AeroOperators, AeroWBlock, aero_element};
 use crate::assembly::{DofMap, Pattern};
 use crate::eigen::{EigenInfo, EigenOptions, Modes, modes};
 use crate::element::{NODE_DOFS, element_matrices};
 use crate::error::{Error, Result, positive};
+use crate::harmonic::{HarmonicTable, candidate_harmonics};
 use crate::laminate::Laminate;
 use crate::mesh::{Boundary, EdgeCondition, Mesh};
 use crate::surface::{
@@ -13,7 +14,7 @@ use crate::surface::{
 };
 use faer::sparse::SparseColMat;
 use std::f64::consts::PI;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 /// The structure's reference surface, with the case file's names.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -234,6 +235,8 @@ pub struct Model {
     k: SparseColMat<usize, f64>,
     m: SparseColMat<usize, f64>,
     aero: OnceLock<AeroOperators>,
+    aero_w: OnceLock<Arc<AeroWBlock>>,
+    harmonics: OnceLock<Option<HarmonicTable>>,
 }
 
 impl Model {
@@ -344,6 +347,8 @@ impl Model {
             k,
             m,
             aero: OnceLock::new(),
+            aero_w: OnceLock::new(),
+            harmonics: OnceLock::new(),
         })
     }
 
@@ -404,6 +409,41 @@ impl Model {
             });
             AeroOperators { k1, k2, kc, c0 }
         })
+    }
+
+    /// The w–w blocks of the aerodynamic operators, for the modal projections (shared
+    /// by every basis of the model), assembled on first use.
+    pub(crate) fn aero_w_block(&self) -> &Arc<AeroWBlock> {
+        self.aero_w.get_or_init(|| {
+            Arc::new(AeroWBlock::new(
+                self.surface.as_ref(),
+                &self.mesh,
+                &self.dofs,
+                self.order,
+            ))
+        })
+    }
+
+    /// On an n-wave strip (symmetric or cyclic) of a shell of revolution, n and the
+    /// quadrature that weighs a field's harmonics 0, n, … 6n, tabulated on first use
+    /// (every basis of the model classifies its modes with it); `None` otherwise.
+    pub(crate) fn strip_harmonics(&self) -> Option<(usize, &HarmonicTable)> {
+        let n = match (
+            self.geometry.is_revolution(),
+            self.options.circumferential,
+            self.options.n,
+        ) {
+            (
+                true,
+                CircumferentialModel::SymmetricStrip | CircumferentialModel::CyclicStrip,
+                Some(n),
+            ) => n,
+            _ => return None,
+        };
+        self.harmonics
+            .get_or_init(|| Some(HarmonicTable::new(self, &candidate_harmonics(n))))
+            .as_ref()
+            .map(|t| (n, t))
     }
 
     /// The lowest `count` natural modes (1 ≤ `count` ≤ [`Model::dofs`]; the residual
