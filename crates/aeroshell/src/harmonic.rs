@@ -301,14 +301,28 @@ pub fn harmonic_content(model: &Model, q: &[f64], ks: &[usize]) -> Vec<f64> {
     HarmonicTable::new(model, ks).content(q)
 }
 
-/// The multiples of n that [`dominant_harmonic`] weighs: 0, n, 2n, … 6n.
+/// The multiples of n that a half-wave or cyclic strip carries and
+/// [`dominant_harmonic`] weighs: 0, n, 2n, … 6n.
 pub fn candidate_harmonics(n: usize) -> Vec<usize> {
     (0..=6).map(|j| j * n).collect()
 }
 
-/// The dominant multiple of `n` (0, n, 2n, … up to 6n) in a field.
+/// The multiples of n that `model`'s strip carries: the odd ones n, 3n, … 13n on a
+/// quarter-wave strip (its antisymmetry at θ = π/2n removes 0, 2n, 4n, …, and over a
+/// quarter wave cos kθ of different odd k/n are orthogonal while cos nθ and cos 2nθ
+/// are not), else [`candidate_harmonics`].
+pub fn strip_candidates(model: &Model, n: usize) -> Vec<usize> {
+    if model.is_quarter_strip() {
+        (0..7).map(|j| (2 * j + 1) * n).collect()
+    } else {
+        candidate_harmonics(n)
+    }
+}
+
+/// The dominant multiple of `n` among those `model`'s strip carries
+/// ([`strip_candidates`]) in a field.
 pub fn dominant_harmonic(model: &Model, q: &[f64], n: usize) -> usize {
-    HarmonicTable::new(model, &candidate_harmonics(n)).dominant(q)
+    HarmonicTable::new(model, &strip_candidates(model, n)).dominant(q)
 }
 
 #[cfg(test)]

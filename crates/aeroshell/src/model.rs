@@ -6,7 +6,7 @@ use crate::assembly::{DofMap, Pattern};
 use crate::eigen::{EigenInfo, EigenOptions, Modes, modes};
 use crate::element::{NODE_DOFS, element_matrices};
 use crate::error::{Error, Result, positive};
-use crate::harmonic::{HarmonicTable, candidate_harmonics};
+use crate::harmonic::{HarmonicTable, strip_candidates};
 use crate::laminate::Laminate;
 use crate::mesh::{Boundary, EdgeCondition, Mesh};
 use crate::surface::{
@@ -114,6 +114,10 @@ impl Geometry {
 pub enum CircumferentialModel {
     /// Strip 0 ≤ θ ≤ π/n with symmetry conditions on its straight edges: modes cos nθ
     /// (and its multiples); exact only for walls without bending–twisting coupling.
+    /// For such a mirror-symmetric wall ([`crate::laminate::Abd::is_reflection_symmetric`])
+    /// and an even `ny` the model is the quarter wave 0 ≤ θ ≤ π/2n with antisymmetry at
+    /// π/2n and ny/2 elements: exactly the half-wave strip's n, 3n, 5n, … modes, without
+    /// its 0, 2n, 4n, … families, on ≈ 60 % of its DOFs ([`Model::is_quarter_strip`]).
     #[default]
     SymmetricStrip,
     /// Strip one full wave 2π/n wide with periodic conditions: exact for any laminate.
@@ -127,7 +131,8 @@ pub enum CircumferentialModel {
 pub struct ModelOptions {
     /// Elements along α1.
     pub nx: Option<usize>,
-    /// Elements along α2 (of the strip, for shells of revolution).
+    /// Elements along α2 (of the half-wave or cyclic strip, for shells of revolution; a
+    /// quarter-wave strip has half as many over half the width).
     pub ny: Option<usize>,
     /// Circumferential full waves n (cylinders and cones).
     pub n: Option<usize>,
@@ -237,6 +242,8 @@ pub struct Model {
     aero: OnceLock<AeroOperators>,
     aero_w: OnceLock<Arc<AeroWBlock>>,
     harmonics: OnceLock<Option<HarmonicTable>>,
+    /// A quarter-wave symmetric strip (antisymmetry at θ = π/2n).
+    quarter: bool,
 }
 
 impl Model {
@@ -267,6 +274,25 @@ impl Model {
                 }
             };
             match options.circumferential {
+                // A mirror-symmetric wall's modes are also even or odd about the strip's
+                // midline θ = π/2n, where the n-wave family (cos nθ, cos 3nθ, …) is odd
+                // and the 0, 2n, 4n, … families are even: the quarter-wave strip with
+                // antisymmetry there holds exactly the half-wave strip's odd modes on
+                // half its elements (ny even: the midline is a node line), so the same
+                // n-wave modes on ≈ 60 % of the DOFs, with the 0 and 2n families that
+                // made up most of the half strip's spectrum gone.
+                CircumferentialModel::SymmetricStrip
+                    if ny % 2 == 0 && laminate.abd().is_reflection_symmetric() =>
+                {
+                    (
+                        Mesh::uniform(nx, ny / 2, l1, 0.0, PI / (2 * n) as f64, false)?,
+                        Boundary {
+                            y0: EdgeCondition::Symmetry,
+                            y1: EdgeCondition::Antisymmetry,
+                            ..boundary
+                        },
+                    )
+                }
                 CircumferentialModel::SymmetricStrip => (
                     Mesh::uniform(nx, ny, l1, 0.0, PI / n as f64, false)?,
                     Boundary {
@@ -319,6 +345,7 @@ impl Model {
                 ),
             });
         }
+        let quarter = geometry.is_revolution() && bc.y1 == EdgeCondition::Antisymmetry;
         let dofs = DofMap::new(&mesh, &bc);
         if dofs.is_empty() {
             return Err(Error::invalid(
@@ -349,6 +376,7 @@ impl Model {
             aero: OnceLock::new(),
             aero_w: OnceLock::new(),
             harmonics: OnceLock::new(),
+            quarter,
         })
     }
 
@@ -384,6 +412,12 @@ impl Model {
     pub fn pattern(&self) -> &Pattern {
         &self.pattern
     }
+    /// True when this symmetric strip is the quarter wave 0 ≤ θ ≤ π/2n (a mirror-symmetric
+    /// wall and an even `ny`; see [`CircumferentialModel::SymmetricStrip`]).
+    pub fn is_quarter_strip(&self) -> bool {
+        self.quarter
+    }
+
     /// Free DOFs.
     pub fn dofs(&self) -> usize {
         self.dofs.len()
@@ -425,7 +459,8 @@ impl Model {
     }
 
     /// On an n-wave strip (symmetric or cyclic) of a shell of revolution, n and the
-    /// quadrature that weighs a field's harmonics 0, n, … 6n, tabulated on first use
+    /// quadrature that weighs a field's harmonics ([`strip_candidates`]: 0, n, … 6n; the
+    /// odd multiples on a quarter-wave strip), tabulated on first use
     /// (every basis of the model classifies its modes with it); `None` otherwise.
     pub(crate) fn strip_harmonics(&self) -> Option<(usize, &HarmonicTable)> {
         let n = match (
@@ -441,7 +476,7 @@ impl Model {
             _ => return None,
         };
         self.harmonics
-            .get_or_init(|| Some(HarmonicTable::new(self, &candidate_harmonics(n))))
+            .get_or_init(|| Some(HarmonicTable::new(self, &strip_candidates(self, n))))
             .as_ref()
             .map(|t| (n, t))
     }

@@ -289,8 +289,10 @@ fn dense_path_is_deterministic_across_threads() {
     }
 }
 
-/// The steel cylinder strip of the benches (L = 40, R = 20, h = 0.04, simply
-/// supported, symmetric strip, default 20 × 4 mesh: 976 DOFs) with `n` waves.
+/// The seed's graphite-epoxy [0/±45/90]s cylinder strip (L = 40, R = 20, h = 0.04,
+/// simply supported, symmetric strip, default 20 × 4 mesh: the half wave, 976 DOFs, with
+/// its n-independent zero mode; a mirror-symmetric wall would get the quarter wave)
+/// with `n` waves.
 fn cylinder_strip(n: usize) -> Model {
     use aeroshell::mesh::Boundary;
     use aeroshell::{CircumferentialModel, Geometry, ModelOptions};
@@ -299,7 +301,13 @@ fn cylinder_strip(n: usize) -> Model {
             length: 40.0,
             radius: 20.0,
         },
-        Laminate::single(steel(), 0.04).unwrap(),
+        Laminate::from_layup(
+            aeroshell::laminate::Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap(),
+            "[0/±45/90]s",
+            0.04,
+            &[],
+        )
+        .unwrap(),
         Boundary::all(EdgeCondition::SimplySupported),
         ModelOptions {
             n: Some(n),

@@ -823,3 +823,47 @@ fn flutter_search_knobs_must_be_finite() {
         "{e}"
     );
 }
+
+/// Flow at an angle to the generator on a symmetric strip is refused, naming the key,
+/// the value and the models that can take it; ψ = 0 and 180° are accepted, and the
+/// cyclic strip takes any angle.
+#[test]
+fn flow_at_an_angle_on_a_symmetric_strip_is_refused() {
+    let sym = model(
+        CYLINDER,
+        EdgeCondition::SimplySupported,
+        ModelOptions {
+            ny: Some(4),
+            ..strip(Some(4))
+        },
+    )
+    .unwrap();
+    let opts = FlutterOptions {
+        modes: Some(6),
+        ..Default::default()
+    };
+    let flow = |psi: f64| Flow {
+        flow_angle_deg: psi,
+        ..Default::default()
+    };
+    let m = invalid(
+        sym.flutter(&flow(30.0), &opts),
+        "aero.flow_angle_deg",
+        "30",
+        "0 or 180 on a symmetric_strip shell",
+    );
+    assert!(m.contains("cyclic_strip"), "{m}");
+    assert!(sym.flutter(&flow(0.0), &opts).is_ok());
+    assert!(sym.flutter(&flow(180.0), &opts).is_ok());
+    let cyc = model(
+        CYLINDER,
+        EdgeCondition::SimplySupported,
+        ModelOptions {
+            circumferential: CircumferentialModel::CyclicStrip,
+            ny: Some(4),
+            ..strip(Some(4))
+        },
+    )
+    .unwrap();
+    assert!(cyc.flutter(&flow(30.0), &opts).is_ok());
+}

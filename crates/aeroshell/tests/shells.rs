@@ -491,3 +491,59 @@ fn fixed_mode_count_on_a_strip_keeps_that_many_n_wave_modes() {
         assert!(!r.info.other_harmonic_modes.is_empty());
     }
 }
+
+/// A mirror-symmetric wall (here graphite-epoxy [0/90]s) turns the symmetric strip into
+/// the quarter-wave strip 0 ≤ θ ≤ π/2n (antisymmetry at π/2n, half the elements): its
+/// n-wave modes are the cyclic strip's with the same element width (ny = 4 on the
+/// half wave, 8 on the full wave), whose cos nθ partner restricted to the quarter wave
+/// lies in the quarter strip's space and whose modes extend from it by reflection; so
+/// the lowest three n-wave frequencies agree with the cyclic strip's pairs to round-off
+/// (1e-8 relative; the solver's residuals are ≈ 1e-10 and the error in ω is quadratic
+/// in them), on about 60 % of the half-wave strip's DOFs.
+#[test]
+fn quarter_wave_strip_of_a_mirror_symmetric_wall_equals_the_cyclic_strip() {
+    use aeroshell::laminate::Material;
+    let ge = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
+    let lam = Laminate::from_layup(ge, "[0/90]s", 0.04, &[]).unwrap();
+    assert!(lam.abd().is_reflection_symmetric());
+    let g = Geometry::Cylinder {
+        length: 40.0,
+        radius: 20.0,
+    };
+    let strip = |n: usize, circumferential, ny| {
+        Model::new(
+            g,
+            lam.clone(),
+            Boundary::all(EdgeCondition::SimplySupported),
+            ModelOptions {
+                n: Some(n),
+                nx: Some(12),
+                ny: Some(ny),
+                circumferential,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+    };
+    for n in [6, 12] {
+        let quarter = strip(n, CircumferentialModel::SymmetricStrip, 4);
+        let cyclic = strip(n, CircumferentialModel::CyclicStrip, 8);
+        let q = n_wave_frequencies(&quarter, n, 3);
+        let c = n_wave_frequencies(&cyclic, n, 8);
+        assert!(q.len() == 3 && c.len() >= 6, "{q:?} {c:?}");
+        println!(
+            "n = {n}: quarter strip {} DOFs {q:?}, cyclic {} DOFs {c:?}",
+            quarter.dofs(),
+            cyclic.dofs()
+        );
+        for (k, f) in q.iter().enumerate() {
+            assert!(
+                rel(*f, c[2 * k]) < 1e-8 && rel(*f, c[2 * k + 1]) < 1e-8,
+                "n = {n}: {q:?} vs {c:?}"
+            );
+        }
+        // 3 node lines of 13 nodes, 12 DOFs each, less the edge conditions; the
+        // half-wave strip has 5 node lines
+        assert!(quarter.dofs() < 3 * 13 * 12, "{}", quarter.dofs());
+    }
+}

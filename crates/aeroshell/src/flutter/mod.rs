@@ -218,6 +218,24 @@ impl FlutterOptions {
     }
 }
 
+/// A symmetric strip's modes are symmetric about θ = 0, which flow along the generator
+/// (ψ = 0 or 180°) keeps and flow at an angle does not (its K2 term ∂w/∂θ couples the
+/// even and odd families): such a flow needs the cyclic strip or the full mesh.
+fn check_flow_on(model: &Model, flow: &Flow) -> Result<()> {
+    let psi = flow.flow_angle_deg;
+    if model.geometry().is_revolution()
+        && model.options().circumferential == crate::model::CircumferentialModel::SymmetricStrip
+        && psi.to_radians().sin().abs() > 1e-12
+    {
+        return Err(Error::invalid(
+            "aero.flow_angle_deg",
+            psi,
+            "0 or 180 on a symmetric_strip shell (its modes are symmetric about the generator; use shell.circumferential_model = \"cyclic_strip\" or \"full\" for flow at an angle)",
+        ));
+    }
+    Ok(())
+}
+
 /// `flutter.extend_past_strong`, when given, is finite and ≥ 1.
 fn check_extension(extend_past_strong: Option<f64>) -> Result<()> {
     match extend_past_strong {
@@ -408,6 +426,7 @@ impl<'m> FlutterBases<'m> {
         extend_past_strong: Option<f64>,
     ) -> Result<FlutterResult> {
         flow.validate()?;
+        check_flow_on(self.model, flow)?;
         check_extension(extend_past_strong)?;
         let last = self.sizes.len() - 1;
         let mut prior = Vec::new();
@@ -476,6 +495,7 @@ impl Model {
         opts: &FlutterOptions,
     ) -> Result<FlutterResult> {
         flow.validate()?;
+        check_flow_on(self, flow)?;
         opts.validate()?;
         let reduced = ModalBasis::new(self, modes)?.reduced(flow);
         result::solve(self, &reduced, einfo, flow, opts)

@@ -32,6 +32,20 @@ impl Abd {
         c.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.d);
         c
     }
+
+    /// True when the wall is its own mirror image about an α1 line: no coupling between
+    /// the normal strains and curvatures (ε1, ε2, κ1, κ2) and the shear and twist
+    /// (γ12, κ12), i.e. A16 = A26 = B16 = B26 = D16 = D26 = 0 (each within 10⁻¹² of
+    /// √(Cii Cjj)). Reflection θ → −θ flips γ12 and κ12 only, so such a wall (isotropic,
+    /// cross-ply, specially orthotropic) has modes even or odd about every generator.
+    pub fn is_reflection_symmetric(&self) -> bool {
+        let c = self.matrix();
+        [0usize, 1, 3, 4].iter().all(|&i| {
+            [2usize, 5]
+                .iter()
+                .all(|&j| c[(i, j)].abs() <= 1e-12 * (c[(i, i)] * c[(j, j)]).abs().sqrt())
+        })
+    }
 }
 
 impl Laminate {

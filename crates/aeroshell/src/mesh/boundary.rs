@@ -22,6 +22,10 @@ pub enum EdgeCondition {
     /// Plane of symmetry: ∂u_t/∂n = ∂w/∂n = 0 and the normal in-plane displacement = 0
     /// (the straight edges of a symmetric shell strip).
     Symmetry,
+    /// Plane of antisymmetry: w = 0 and the tangential in-plane displacement = 0 along
+    /// the edge, ∂u_n/∂n = 0 (the far edge θ = π/2n of a quarter-wave strip: u and w are
+    /// odd about it, v even).
+    Antisymmetry,
 }
 
 impl EdgeCondition {
@@ -50,6 +54,7 @@ impl EdgeCondition {
             Self::SimplySupportedImmovable => "simply_supported_immovable",
             Self::Free => "free",
             Self::Symmetry => "symmetry",
+            Self::Antisymmetry => "antisymmetry",
         }
     }
 
@@ -85,6 +90,11 @@ impl EdgeCondition {
                 out.extend(zero(u_normal));
                 out.extend(zero_dn(u_tangent));
                 out.extend(zero_dn(FIELD_W));
+            }
+            Self::Antisymmetry => {
+                out.extend(zero(u_tangent));
+                out.extend(zero_dn(u_normal));
+                out.extend(zero(FIELD_W));
             }
         }
         out
