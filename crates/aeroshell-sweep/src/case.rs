@@ -175,6 +175,18 @@ impl Case {
         self.aero.validate()?;
         self.modes.validate()?;
         self.shell.validate(kind)?;
+        // formulation.md: the symmetric strip is right only with flow along the generator.
+        let psi = self.aero.flow_angle_deg;
+        if kind.is_revolution()
+            && self.shell.model() == CircumferentialModel::SymmetricStrip
+            && psi.to_radians().sin().abs() > 1e-12
+        {
+            return Err(check::invalid(
+                "aero.flow_angle_deg",
+                psi,
+                "0 or 180 with shell.circumferential_model = \"symmetric_strip\" (its modes are symmetric about the generator; use \"cyclic_strip\" or \"full\" for flow at an angle)",
+            ));
+        }
         self.expected
             .as_ref()
             .map_or(Ok(()), ExpectedSpec::validate)

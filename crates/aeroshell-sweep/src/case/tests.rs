@@ -402,3 +402,27 @@ fn swept_values_obey_the_case_rules() {
         "sweep.n must be a non-empty list, got []"
     );
 }
+
+#[test]
+fn flow_at_an_angle_needs_a_strip_that_can_carry_it() {
+    // The cone of the fixtures is a cyclic strip: any angle.
+    let angled = edit(CONE, "[aero]", "flow_angle_deg = 30.0");
+    Case::from_toml_str(&angled).unwrap().validate().unwrap();
+    // On the symmetric strip only 0 or 180, in a file or in a sweep.
+    let sym = edit(
+        &angled,
+        "circumferential_model",
+        "circumferential_model = \"symmetric_strip\"",
+    );
+    let m = err(&sym);
+    assert!(
+        m.starts_with("aero.flow_angle_deg must be 0 or 180 with shell.circumferential_model = \"symmetric_strip\""),
+        "{m}"
+    );
+    assert!(m.ends_with("got 30"), "{m}");
+    let along = edit(&sym, "flow_angle_deg", "flow_angle_deg = 180.0");
+    Case::from_toml_str(&along).unwrap().validate().unwrap();
+    let swept = edit(&along, "[sweep]", "flow_angle_deg = [0, 45]");
+    let m = err(&swept);
+    assert!(m.contains("aero.flow_angle_deg must be 0 or 180"), "{m}");
+}
