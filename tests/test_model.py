@@ -97,11 +97,17 @@ def test_cylinder_strips_agree(plate_laminate: ae.Laminate) -> None:
 
 def test_free_axial_translation_is_a_zero_mode(plate_laminate: ae.Laminate) -> None:
     """Simply supported ends leave u free: the axial translation is a zero-frequency mode
-    without w, which the flutter basis drops (formulation.md)."""
-    m = ae.Model(ae.Cylinder(2.0, 0.5), plate_laminate, ae.BoundaryConditions("simply_supported"), nx=6, ny=2, n=3)
+    without w, which the flutter basis drops (formulation.md). It lives on the half-wave
+    strip (odd ny); an isotropic wall on an even ny is solved as the quarter wave, whose
+    antisymmetry edge holds u, so it has no such mode and the same lowest n-wave mode."""
+    g, bc = ae.Cylinder(2.0, 0.5), ae.BoundaryConditions("simply_supported")
+    m = ae.Model(g, plate_laminate, bc, nx=6, ny=3, n=3)
     f, phi = m.modes(3)
     assert f[0] < 1e-6 * f[1]
     assert m.native.w_fraction(phi[:, 0]) < 1e-6 < m.native.w_fraction(phi[:, 1])
+    quarter = ae.Model(g, plate_laminate, bc, nx=6, ny=2, n=3)
+    fq, _ = quarter.modes(2)
+    assert fq[0] > 1e-3 * fq[1]
 
 
 def test_model_info(ss_plate: ae.Model) -> None:
