@@ -91,6 +91,18 @@ pub fn spmm_t_into(
 /// Rows of Y per parallel task.
 const ROW_CHUNK: usize = 4096;
 
+/// The g ≤ L columns of X interleaved row-major, L per row (zero-padded): one cache line
+/// holds a row of the group.
+fn interleave<const L: usize>(x: MatRef<'_, f64>) -> Vec<f64> {
+    let mut xi = vec![0.0; x.nrows() * L];
+    for l in 0..x.ncols() {
+        for (r, &t) in x.col(l).iter().enumerate() {
+            xi[r * L + l] = t;
+        }
+    }
+    xi
+}
+
 /// One group of g ≤ L columns of [`spmm_t_into`].
 fn gather<const L: usize>(
     a: &SparseColMat<usize, f64>,
@@ -99,13 +111,8 @@ fn gather<const L: usize>(
     par: Par,
 ) {
     let (cp, ri, v) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
-    let (n, g) = (x.nrows(), x.ncols());
-    let mut xi = vec![0.0; n * L];
-    for l in 0..g {
-        for (r, &t) in x.col(l).iter().enumerate() {
-            xi[r * L + l] = t;
-        }
-    }
+    let g = x.ncols();
+    let xi = interleave::<L>(x);
     let rows = |j0: usize, mut y: MatMut<'_, f64>| {
         for jj in 0..y.nrows() {
             let j = j0 + jj;
@@ -181,13 +188,8 @@ fn gather_pair<const L: usize>(
 ) {
     let (cp, ri) = (a.symbolic().col_ptr(), a.symbolic().row_idx());
     let (va, vb) = (a.val(), b.val());
-    let (n, g) = (x.nrows(), x.ncols());
-    let mut xi = vec![0.0; n * L];
-    for l in 0..g {
-        for (r, &t) in x.col(l).iter().enumerate() {
-            xi[r * L + l] = t;
-        }
-    }
+    let g = x.ncols();
+    let xi = interleave::<L>(x);
     let rows = |j0: usize, mut ya: MatMut<'_, f64>, mut yb: MatMut<'_, f64>| {
         for jj in 0..ya.nrows() {
             let j = j0 + jj;

@@ -314,7 +314,7 @@ impl Tridiagonal {
 
 /// Eigenvalues of the tridiagonal (d, e), descending, by faer's general QR: the
 /// fallback of [`super::tridiagonal::eigenvalues`].
-fn faer_eigenvalues(d: &[f64], e: &[f64]) -> Result<Vec<f64>> {
+pub(crate) fn faer_eigenvalues(d: &[f64], e: &[f64]) -> Result<Vec<f64>> {
     use faer::linalg::evd;
     let par = Par::Seq;
     let n = d.len();

@@ -161,39 +161,10 @@ fn eigenvalues_2x2(a: f64, b: f64, c: f64) -> (f64, f64) {
 mod tests {
     use super::*;
 
-    /// Reference: faer's tridiagonal QR.
+    /// Reference: faer's tridiagonal QR (the fallback of the dense path), ascending.
     fn reference(d: &[f64], e: &[f64]) -> Vec<f64> {
-        use faer::dyn_stack::{MemBuffer, MemStack};
-        use faer::linalg::evd;
-        let n = d.len();
-        let mut dd = faer::diag::Diag::<f64>::zeros(n);
-        let mut ee = faer::diag::Diag::<f64>::zeros(n);
-        for i in 0..n {
-            dd[i] = d[i];
-            if i + 1 < n {
-                ee[i] = e[i];
-            }
-        }
-        let mut s = faer::diag::Diag::<f64>::zeros(n);
-        let par = faer::Par::Seq;
-        let mut mem = MemBuffer::new(evd::self_adjoint_evd_scratch::<f64>(
-            n,
-            evd::ComputeEigenvectors::No,
-            par,
-            Default::default(),
-        ));
-        evd::tridiagonal_self_adjoint_evd(
-            dd.as_ref(),
-            ee.as_ref(),
-            s.as_mut(),
-            None,
-            par,
-            MemStack::new(&mut mem),
-            Default::default(),
-        )
-        .unwrap();
-        let mut v: Vec<f64> = (0..n).map(|i| s[i]).collect();
-        v.sort_by(f64::total_cmp);
+        let mut v = super::super::dense::faer_eigenvalues(d, e).unwrap();
+        v.reverse();
         v
     }
 
