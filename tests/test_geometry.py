@@ -63,6 +63,12 @@ def test_cyclic_and_full_circumferential_models(plate_laminate: ae.Laminate) -> 
     assert cyc.node_coordinates()[:, 1].max() < 2 * math.pi / 3
     sym = ae.Model(g, plate_laminate, bc, nx=4, ny=4, n=3)
     assert not sym.native.periodic
+    # an isotropic wall on an even ny: the quarter wave, half the elements
+    assert sym.quarter_strip and sym.mesh_size == (4, 2)
+    assert sym.node_coordinates()[:, 1].max() == pytest.approx(math.pi / 6)
+    odd = ae.Model(g, plate_laminate, bc, nx=4, ny=3, n=3)
+    assert not odd.quarter_strip and odd.mesh_size == (4, 3)
+    assert not cyc.quarter_strip
 
 
 def test_boundary_overrides() -> None:

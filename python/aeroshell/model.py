@@ -132,8 +132,15 @@ class Model:
 
     @property
     def mesh_size(self) -> tuple[int, int]:
-        """Elements (nx, ny) used."""
+        """Elements (nx, ny) used (on a quarter-wave strip, half the ny asked for)."""
         return self._model.mesh_size
+
+    @property
+    def quarter_strip(self) -> bool:
+        """True when the symmetric strip of a mirror-symmetric wall (no A16, A26, B16, B26,
+        D16, D26) with an even ny is solved as the quarter wave 0 ≤ θ ≤ π/2n: the same
+        n-wave modes as the half wave, without its 0, 2n, … families."""
+        return self._model.quarter_strip
 
     # -- operators
     def stiffness(self) -> scipy.sparse.csc_matrix:

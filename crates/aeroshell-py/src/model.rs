@@ -180,6 +180,12 @@ impl PyModel {
     fn periodic(&self) -> bool {
         self.0.mesh().periodic
     }
+    /// True when the symmetric strip is solved as the quarter wave 0 ≤ θ ≤ π/2n (a
+    /// mirror-symmetric wall and an even ny: half the elements, the same n-wave modes).
+    #[getter]
+    fn quarter_strip(&self) -> bool {
+        self.0.is_quarter_strip()
+    }
 
     /// The lowest `count` natural modes: circular frequencies (rad/s, ascending) and
     /// M-orthonormal shapes (dofs × count).
