@@ -26,13 +26,14 @@ Usage:
     python benches/compare/peers.py --no-venv  # use the current interpreter's packages
 
 The script re-runs itself inside ``benches/compare/.venv-peers`` (``python -m venv`` +
-``pip install panels pyfe3d`` + this repository's aeroshell); if an install fails the
+``pip install panels pyfe3d`` once, this repository's aeroshell whenever its sources changed); if an install fails the
 reason is printed and the peer is skipped.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import os
 import subprocess
 import sys
@@ -71,26 +72,43 @@ def nondim(case: dict, beta: float | None) -> float | None:
 
 
 # -- venv -----------------------------------------------------------------------------
+def source_state() -> str:
+    """The repository's commit and uncommitted changes (what the installed aeroshell must
+    be built from); a fresh token when git cannot tell, so that it is reinstalled."""
+    try:
+        head = subprocess.run(["git", "-C", str(REPO), "rev-parse", "HEAD"], capture_output=True, text=True, check=True)
+        diff = subprocess.run(["git", "-C", str(REPO), "diff", "HEAD", "--", "crates", "python", "Cargo.toml", "Cargo.lock", "pyproject.toml"],
+                              capture_output=True, text=True, check=True)
+        return head.stdout.strip() + ":" + hashlib.sha256(diff.stdout.encode()).hexdigest()[:16]
+    except Exception:  # noqa: BLE001
+        return f"unknown-{time.time()}"
+
+
 def ensure_venv() -> Path | None:
-    """The venv's python, creating it and installing the peers (and aeroshell) once."""
+    """The venv's python: created and the peers installed once; this repository's
+    aeroshell (re)installed whenever its sources differ from the build in the venv (a
+    stale build would time old code)."""
     py = VENV / "bin" / "python"
     stamp = VENV / ".installed"
-    if py.exists() and stamp.exists():
-        return py
+    built = VENV / ".aeroshell-source"
+    state = source_state()
     try:
         if not py.exists():
             print(f"creating {VENV} ...", flush=True)
             subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
-        for what, args in [
-            ("aeroshell (this repository) + numpy/scipy", [str(REPO)]),
-            ("panels", ["panels"]),
-            ("pyfe3d", ["pyfe3d"]),
-        ]:
+        todo = []
+        if not (built.exists() and built.read_text().strip() == state):
+            todo.append(("aeroshell (this repository) + numpy/scipy", [str(REPO)]))
+        if not stamp.exists():
+            todo += [("panels", ["panels"]), ("pyfe3d", ["pyfe3d"])]
+        for what, args in todo:
             print(f"pip install {what} ...", flush=True)
             r = subprocess.run([str(py), "-m", "pip", "install", "--quiet", *args], capture_output=True, text=True)
             if r.returncode != 0:
                 tail = (r.stderr or r.stdout).strip().splitlines()[-3:]
                 print(f"  install of {what} FAILED: {' / '.join(tail)}", flush=True)
+            elif what.startswith("aeroshell"):
+                built.write_text(state + "\n")
         stamp.write_text("ok\n")
         return py
     except Exception as e:  # noqa: BLE001
