@@ -178,8 +178,7 @@ impl Case {
         // formulation.md: the symmetric strip is right only with flow along the generator.
         let psi = self.aero.flow_angle_deg;
         if kind.is_revolution()
-            && self.shell.model() == CircumferentialModel::SymmetricStrip
-            && psi.to_radians().sin().abs() > 1e-12
+            && !crate::model::circumferential(self.shell.model()).takes_flow_angle(psi)
         {
             return Err(check::invalid(
                 "aero.flow_angle_deg",

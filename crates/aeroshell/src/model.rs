@@ -126,6 +126,16 @@ pub enum CircumferentialModel {
     Full,
 }
 
+impl CircumferentialModel {
+    /// Whether this model can carry flow at `flow_angle_deg` to the generator: the
+    /// symmetric strip's modes are symmetric about θ = 0, which flow along the generator
+    /// (ψ = 0 or 180°) keeps and flow at an angle does not (its K2 term ∂w/∂θ couples
+    /// the even and odd families); the cyclic strip and the full mesh take any angle.
+    pub fn takes_flow_angle(self, flow_angle_deg: f64) -> bool {
+        self != Self::SymmetricStrip || flow_angle_deg.to_radians().sin().abs() <= 1e-12
+    }
+}
+
 /// Mesh and discretisation knobs; `None` picks the converged default.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct ModelOptions {

@@ -218,15 +218,11 @@ impl FlutterOptions {
     }
 }
 
-/// A symmetric strip's modes are symmetric about θ = 0, which flow along the generator
-/// (ψ = 0 or 180°) keeps and flow at an angle does not (its K2 term ∂w/∂θ couples the
-/// even and odd families): such a flow needs the cyclic strip or the full mesh.
+/// Flow at an angle to the generator only where the circumferential model can carry
+/// it ([`crate::CircumferentialModel::takes_flow_angle`]).
 fn check_flow_on(model: &Model, flow: &Flow) -> Result<()> {
     let psi = flow.flow_angle_deg;
-    if model.geometry().is_revolution()
-        && model.options().circumferential == crate::model::CircumferentialModel::SymmetricStrip
-        && psi.to_radians().sin().abs() > 1e-12
-    {
+    if model.geometry().is_revolution() && !model.options().circumferential.takes_flow_angle(psi) {
         return Err(Error::invalid(
             "aero.flow_angle_deg",
             psi,
