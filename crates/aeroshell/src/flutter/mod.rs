@@ -341,25 +341,12 @@ impl<'m> FlutterBases<'m> {
     fn basis(&self, k: usize) -> Result<&Basis> {
         self.bases[k]
             .get_or_init(|| {
-                // A larger basis extends the one below it (its modes are deflated from
-                // the Lanczos, only the new ones converge) when that one is accurate:
-                // 240 modes of a 976-DOF strip 290 → 125 ms; seed Fig. 8 shell study
-                // (75 strip points, 1 thread) 20.2–21.0 → 15.4–15.9 s.
+                // A larger basis extends the one below it.
                 let prior = match k {
                     0 => None,
-                    _ => self.basis(k - 1).ok().filter(|b| {
-                        b.info.method == crate::eigen::EigenMethod::Sparse
-                            && b.info.max_residual <= EXTEND_MAX_RESIDUAL
-                    }),
+                    _ => self.basis(k - 1).ok().map(|b| (&b.modes, &b.info)),
                 };
-                let (modes, info) = match prior {
-                    Some(p) => {
-                        self.model
-                            .modes_extending(self.sizes[k], &self.opts.eigen, &p.modes)?
-                    }
-                    None => self.model.modes(self.sizes[k], &self.opts.eigen)?,
-                };
-                let (mut modes, mut info) = (modes, info);
+                let (mut modes, mut info) = self.natural_modes(self.sizes[k], prior)?;
                 let mut modal = ModalBasis::new(self.model, &modes);
                 // A fixed count on a strip means that many n-wave modes: while the
                 // natural modes hold fewer (the other harmonics are left out), compute
@@ -381,13 +368,7 @@ impl<'m> FlutterBases<'m> {
                             _ => (modes.len() * want).div_ceil(kept) + 8,
                         };
                         let next = next.max(2 * modes.len()).min(dofs);
-                        (modes, info) = if info.method == crate::eigen::EigenMethod::Sparse
-                            && info.max_residual <= EXTEND_MAX_RESIDUAL
-                        {
-                            self.model.modes_extending(next, &self.opts.eigen, &modes)?
-                        } else {
-                            self.model.modes(next, &self.opts.eigen)?
-                        };
+                        (modes, info) = self.natural_modes(next, Some((&modes, &info)))?;
                         modal = ModalBasis::new(self.model, &modes);
                     }
                 }
@@ -396,6 +377,25 @@ impl<'m> FlutterBases<'m> {
             })
             .as_ref()
             .map_err(Clone::clone)
+    }
+
+    /// The lowest `count` natural modes, extending `prior` (an earlier basis of this
+    /// model) when it came from the sparse path accurately enough to be deflated
+    /// (its modes are kept, only the new ones converge: 240 modes of a 976-DOF strip
+    /// 290 → 125 ms; seed Fig. 8 shell study (75 strip points, 1 thread) 20.2–21.0 →
+    /// 15.4–15.9 s); a fresh solve otherwise.
+    fn natural_modes(
+        &self,
+        count: usize,
+        prior: Option<(&Modes, &EigenInfo)>,
+    ) -> Result<(Modes, EigenInfo)> {
+        let extendable = |i: &&EigenInfo| {
+            i.method == crate::eigen::EigenMethod::Sparse && i.max_residual <= EXTEND_MAX_RESIDUAL
+        };
+        match prior.filter(|(_, i)| extendable(i)) {
+            Some((m, _)) => self.model.modes_extending(count, &self.opts.eigen, m),
+            None => self.model.modes(count, &self.opts.eigen),
+        }
     }
 
     /// The options the bases were made with.
