@@ -121,52 +121,8 @@ impl HarmonicTable {
     /// Share of the field `q`'s norm carried by each tabulated harmonic (see
     /// [`harmonic_content`]).
     pub fn content(&self, q: &[f64]) -> Vec<f64> {
-        let nk = self.ks.len();
-        let mut energy = vec![0.0; nk];
-        let mut total = 0.0;
-        // Per k: (cos, sin) projections of (u, v, w) along one parallel.
-        let mut proj = vec![[0.0f64; 6]; nk];
-        for par in &self.parallels {
-            proj.iter_mut().for_each(|p| *p = [0.0; 6]);
-            let mut line = 0.0;
-            for p in &par.points {
-                let f = std::array::from_fn::<f64, 3, _>(|fi| {
-                    p.terms
-                        .iter()
-                        .filter(|t| t.1[fi] < self.dofs)
-                        .map(|&(s, i)| s * q[i[fi]])
-                        .sum()
-                });
-                line += p.weight * (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-                for (pj, &(c, s)) in proj.iter_mut().zip(&p.trig) {
-                    for fi in 0..3 {
-                        pj[fi] += p.weight * f[fi] * c;
-                        pj[3 + fi] += p.weight * f[fi] * s;
-                    }
-                }
-            }
-            total += par.dx * line;
-            for (j, &(nc, ns)) in par.norms.iter().enumerate() {
-                for fi in 0..3 {
-                    // Symmetric strip: u, w even in θ (cos), v odd (sin).
-                    let (use_cos, use_sin) = if self.periodic {
-                        (true, true)
-                    } else {
-                        (fi != 1, fi == 1)
-                    };
-                    if use_cos && nc > 1e-300 {
-                        energy[j] += par.dx * proj[j][fi] * proj[j][fi] / nc;
-                    }
-                    if use_sin && ns > 1e-300 {
-                        energy[j] += par.dx * proj[j][3 + fi] * proj[j][3 + fi] / ns;
-                    }
-                }
-            }
-        }
-        energy
-            .iter()
-            .map(|e| if total > 0.0 { e / total } else { 0.0 })
-            .collect()
+        let col = MatRef::from_column_major_slice(q, q.len(), 1);
+        self.content_many(col).pop().unwrap_or_default()
     }
 
     /// The tabulated harmonic carrying the largest share of `q`.
@@ -174,9 +130,10 @@ impl HarmonicTable {
         self.largest(&self.content(q))
     }
 
-    /// [`HarmonicTable::content`] of each column of `q` (DOF vectors of the model), bit
-    /// for bit: the same operations in the same order per column, a few columns per
-    /// pass over the table.
+    /// [`HarmonicTable::content`] of each column of `q` (DOF vectors of the model), a
+    /// few columns per pass over the table; each column's operations and their order
+    /// do not depend on the others, so the result is the same bit for bit whatever
+    /// the grouping.
     pub fn content_many(&self, q: MatRef<'_, f64>) -> Vec<Vec<f64>> {
         let n = self.dofs;
         let mut out = Vec::with_capacity(q.ncols());
@@ -221,8 +178,9 @@ impl HarmonicTable {
     }
 
     /// The energies per k and the totals of the [`LANES`] fields interleaved in `qi`
-    /// (DOF-major). The loops of [`HarmonicTable::content`] with a lane index inside;
-    /// the (cos, sin) projections a symmetric strip does not use are not formed.
+    /// (DOF-major): per parallel, the field values at its points, the line integral of
+    /// |f|² and the (cos kθ, sin kθ) projections (those a symmetric strip does not use
+    /// are not formed), with a lane index inside every loop.
     fn content_lanes(&self, qi: &[f64]) -> (Vec<[f64; LANES]>, [f64; LANES]) {
         const L: usize = LANES;
         let nk = self.ks.len();
@@ -334,7 +292,8 @@ mod tests {
     use crate::model::{CircumferentialModel, Geometry, ModelOptions};
 
     /// The grouped classification of the lowest 60 modes (not a multiple of the group)
-    /// of a symmetric and a cyclic angle-ply strip is the per-mode one, bit for bit.
+    /// of a symmetric and a cyclic angle-ply strip is the one column at a time, bit for
+    /// bit: the lanes of a group do not leak into each other.
     #[test]
     fn grouped_content_is_per_mode_content() {
         let mat = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
