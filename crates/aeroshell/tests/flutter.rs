@@ -380,6 +380,65 @@ fn oblong_plates_against_ritz() {
     }
 }
 
+/// Wide simply supported [0] graphite–epoxy plates in flow across the short side
+/// (a = 10 along the flow, b = 30 and 50): the spanwise family (1, n) fills the spectrum,
+/// so the loop's 120 frequency-ordered modes hold only m ≤ 4 of the coalescing n = 1
+/// family, whose β still moves by 1–3 % per added term (Galerkin: 461.6, 594.4, 574.2,
+/// 579.4, 578.4, 579.0 for m ≤ 2 … 7 at b = 30). The extended loop (180, 270, 405 modes)
+/// converges; the reference is the least over n = 1..6 of the Navier–Galerkin flutter with
+/// 24 sine terms in x (converged to 1e-5). Tolerance 1e-3: the loop's own (0.1 %) plus
+/// the default mesh's ≈ 2e-4. The 120-mode value of the 10 × 50 plate is checked to be off
+/// by more than 0.5 %, which is why the extension is there.
+#[test]
+fn wide_orthotropic_plates_converge_against_navier() {
+    use super::reference::navier::navier_flutter;
+    use aeroshell::laminate::Material;
+    use aeroshell::mesh::Boundary;
+    use aeroshell::{Geometry, Model, ModelOptions};
+    let (e1, e2, g12, nu12, rho, h) = (20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3, 0.1);
+    let wall = Wall::from_plies(e1, e2, g12, nu12, rho, &[0.0], h);
+    let mat = Material::new(e1, e2, g12, nu12, rho).unwrap();
+    for b in [30.0, 50.0] {
+        let model = Model::new(
+            Geometry::Plate {
+                length: 10.0,
+                width: b,
+            },
+            Laminate::single(mat, h).unwrap(),
+            Boundary::all(EdgeCondition::SimplySupported),
+            ModelOptions::default(),
+        )
+        .unwrap();
+        let r = model
+            .flutter(&Flow::default(), &FlutterOptions::default())
+            .unwrap();
+        let reference = (1..=6)
+            .map(|n| navier_flutter(&wall, 10.0, b, n, 24))
+            .fold(f64::INFINITY, f64::min);
+        let fe = r.beta_cr.unwrap();
+        let history: Vec<_> = r
+            .info
+            .history
+            .iter()
+            .map(|s| (s.modes, s.beta_cr))
+            .collect();
+        println!(
+            "10 x {b}: FE {fe:.3} ({} modes, converged {}), Navier-Galerkin {reference:.3}; {history:?}",
+            r.info.modes_used, r.info.converged
+        );
+        assert!(r.info.converged, "{history:?}");
+        assert!(r.info.modes_used > 120);
+        assert!(
+            rel(fe, reference) < 1e-3,
+            "10 x {b}: FE {fe} reference {reference}"
+        );
+        if b == 50.0 {
+            let at120 = r.info.history.iter().find(|s| s.modes == 120).unwrap();
+            assert!(rel(at120.beta_cr.unwrap(), reference) > 5e-3, "{at120:?}");
+        }
+    }
+}
+
 /// Angle-ply [±45]2s boron-epoxy square plates (D16, D26 ≠ 0), simply supported and
 /// clamped, default 8 × 8 mesh, against the independent Ritz solution (12 × 12 functions
 /// per field, in-plane fields and the 16/26 terms included): within 0.1 % (measured 0.07 %

@@ -13,6 +13,7 @@
 //! onset, and the basis it settles on carries on from there to the final stop without
 //! marching again from β = 0.
 
+use super::blocks::BlockSolver;
 use super::result::{Coalescence, Loci, first_at_least};
 use super::tracking::match_branches;
 use crate::eigen::nonsymmetric::{NonsymmetricWork, eigenvalues_into};
@@ -214,10 +215,8 @@ pub struct March {
     loci: Loci,
     solves: usize,
     last_step: f64,
-    /// Buffer for Ω² + β K̄a.
-    a: Mat<f64>,
-    /// Workspace of the eigenvalue solves.
-    work: NonsymmetricWork,
+    /// The eigenvalue solves, block by block where K̄a decouples.
+    solver: BlockSolver,
 }
 
 impl March {
@@ -242,8 +241,7 @@ impl March {
             loci,
             solves: 0,
             last_step: 0.0,
-            a: Mat::zeros(n, n),
-            work: NonsymmetricWork::new(),
+            solver: BlockSolver::new(ka),
         }
     }
 
@@ -269,13 +267,13 @@ impl March {
 
     fn eigenvalues(&mut self, beta: f64) -> Result<Vec<c64>> {
         self.solves += 1;
-        solve_into(
-            &self.omega2,
-            self.ka.as_ref(),
-            beta,
-            self.a.as_mut(),
-            &mut self.work,
-        )
+        self.solver
+            .eigenvalues(&self.omega2, self.ka.as_ref(), beta)
+    }
+
+    /// Number of decoupled blocks of Ω² + β K̄a the solves work on.
+    pub fn blocks(&self) -> usize {
+        self.solver.blocks()
     }
 
     /// Marches on until `stop` (given what has been found so far) or the limit.
@@ -330,13 +328,7 @@ impl March {
                 let omega = r.lam_hi[a].re.max(0.0).sqrt();
                 let mut c = Coalescence::opened((a, b), r.hi, omega);
                 c.strength = strength(&c, |b| {
-                    solve_into(
-                        &self.omega2,
-                        self.ka.as_ref(),
-                        b,
-                        self.a.as_mut(),
-                        &mut self.work,
-                    )
+                    self.solver.eigenvalues(&self.omega2, self.ka.as_ref(), b)
                 })?;
                 self.solves += 1;
                 self.found.push(c);

@@ -5,6 +5,7 @@
 //! real eigenvalues ω² of Ω² + β K̄a coalesce and turn complex; with damping it is
 //! where a root s crosses into Re s > 0.
 
+mod blocks;
 mod damped;
 mod full_order;
 mod march;
@@ -114,6 +115,16 @@ pub struct FlutterOptions {
     pub min_modes: usize,
     /// Largest mode count of the convergence loop.
     pub max_modes: usize,
+    /// On a plate or panel whose loop has not converged by `max_modes`, the loop goes
+    /// on (each count 1.5 × the last) up to this many modes; `<= max_modes` switches
+    /// the extension off. A wide panel in flow across its short side needs it: its
+    /// spanwise modes fill the spectrum, so the streamwise partners of the coalescing
+    /// family come one per 25–90 modes (a [0] graphite–epoxy 10 × 50 plate: 572.3 at
+    /// 120 modes, −0.8 %, and 576.9 at 405, within 0.02 % of the Galerkin value). Its
+    /// marches stay cheap where the flow decouples the modes (`blocks`); the natural
+    /// modes are the cost. Shells of revolution stop at `max_modes` (their strips keep
+    /// only the n-wave share of a basis).
+    pub extended_max_modes: usize,
     /// Relative change of β_cr that counts as converged: the last mode count must agree
     /// this well with each of the two before it.
     pub mode_tolerance: f64,
@@ -159,6 +170,7 @@ impl Default for FlutterOptions {
             modes: None,
             min_modes: 8,
             max_modes: 120,
+            extended_max_modes: 480,
             mode_tolerance: 1e-3,
             beta_max: None,
             extend_past_strong: Some(1.0),
@@ -329,6 +341,9 @@ impl<'m> FlutterBases<'m> {
                 .collect()
         };
         sizes.push(limit);
+        if !strip && opts.modes.is_none() {
+            sizes.extend(result::extension_counts(opts, n));
+        }
         sizes.dedup();
         Ok(Self {
             model,

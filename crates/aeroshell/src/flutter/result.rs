@@ -142,7 +142,20 @@ pub struct FlutterResult {
     pub info: FlutterInfo,
 }
 
-/// Mode counts tried by the convergence loop.
+/// The counts of the loop beyond `max_modes` (a plate or panel that has not converged
+/// there): 1.5 × the last, up to `extended_max_modes` or the `available` modes.
+pub(super) fn extension_counts(opts: &FlutterOptions, available: usize) -> Vec<usize> {
+    let top = opts.extended_max_modes.min(available);
+    let mut v = Vec::new();
+    let mut n = opts.max_modes;
+    while opts.modes.is_none() && n < top {
+        n = (n + n / 2).min(top);
+        v.push(n);
+    }
+    v
+}
+
+/// Mode counts tried by the convergence loop (up to `max_modes`).
 pub(super) fn mode_counts(opts: &FlutterOptions, available: usize) -> Vec<usize> {
     if let Some(n) = opts.modes {
         return vec![n.min(available)];
@@ -251,6 +264,7 @@ pub(super) fn count_loop(
     let done = history.last().map_or(0, |s| s.modes);
     let mut counts: Vec<usize> = mode_counts(opts, nk)
         .into_iter()
+        .chain(extension_counts(opts, nk))
         .filter(|&c| c > done)
         .collect();
     // A larger basis that kept no more modes (a strip whose extra modes are all of other

@@ -3,6 +3,8 @@
 //! ω_mn² = π⁴/i0 · [D11 (m/a)⁴ + 2(D12 + 2D66)(m/a)²(n/b)² + D22 (n/b)⁴].
 
 use super::Wall;
+use super::numerics::ModalFlutter;
+use faer::Mat;
 
 /// ω_mn (rad/s) of the Navier solution for one (m, n).
 pub fn navier_omega(wall: &Wall, a: f64, b: f64, m: usize, n: usize) -> f64 {
@@ -23,6 +25,29 @@ pub fn navier_frequencies(wall: &Wall, a: f64, b: f64, count: usize) -> Vec<f64>
     w.sort_by(f64::total_cmp);
     w.truncate(count);
     w
+}
+
+/// Piston-theory flutter (flow along x, Δp = β ∂w/∂x) of the spanwise wave number `n` by
+/// Galerkin over w = Σₘ qₘ sin(mπx/a) sin(nπy/b), m = 1..=`terms`: per unit of the modal
+/// mass i0 ab/4, Ω² = diag(ω_mn²) and K̄a_km = 4km / (a i0 (k² − m²)) for k + m odd (0
+/// otherwise), from ∫₀ᵃ sin(kπx/a) cos(mπx/a) dx = 2ka / (π (k² − m²)). The spanwise
+/// wave numbers do not couple, so the plate's β_cr is the least over n.
+pub fn navier_flutter(wall: &Wall, a: f64, b: f64, n: usize, terms: usize) -> f64 {
+    let omega2: Vec<f64> = (1..=terms)
+        .map(|m| navier_omega(wall, a, b, m, n).powi(2))
+        .collect();
+    let kabar = Mat::from_fn(terms, terms, |i, j| {
+        let (k, m) = ((i + 1) as f64, (j + 1) as f64);
+        if (i + j) % 2 == 1 {
+            4.0 * k * m / (a * wall.i0 * (k * k - m * m))
+        } else {
+            0.0
+        }
+    });
+    ModalFlutter { omega2, kabar }
+        .coalescence(wall.d[0][0] / a.powi(3))
+        .expect("a sine series in flow coalesces")
+        .beta
 }
 
 #[cfg(test)]
