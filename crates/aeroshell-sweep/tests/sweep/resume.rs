@@ -10,12 +10,13 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-/// A clamped [±θ/0]s plate on an 8 × 8 mesh at 8 values of θ: 8 structures, about
-/// 0.4 s each on one thread.
+/// A clamped [±θ/0]s plate on a 12 × 12 mesh at 8 values of θ: 8 structures, about
+/// 0.3 s each on one thread (8 × 8 became too quick to be caught between its second and
+/// last point under a loaded test run).
 fn slow_sweep() -> String {
     graphite_plate(
         "[±θ/0]s",
-        "[mesh]\nnx = 8\nny = 8\n[sweep]\ntheta_deg = [0, 10, 20, 30, 40, 50, 60, 70]",
+        "[mesh]\nnx = 12\nny = 12\n[sweep]\ntheta_deg = [0, 10, 20, 30, 40, 50, 60, 70]",
     )
 }
 

@@ -215,6 +215,8 @@ pub struct March {
     loci: Loci,
     solves: usize,
     last_step: f64,
+    /// Where the first onset is expected (see [`March::guide`]).
+    guide: Option<f64>,
     /// The eigenvalue solves, block by block where K̄a decouples.
     solver: BlockSolver,
 }
@@ -241,6 +243,7 @@ impl March {
             loci,
             solves: 0,
             last_step: 0.0,
+            guide: None,
             solver: BlockSolver::new(ka),
         }
     }
@@ -269,6 +272,18 @@ impl March {
         self.solves += 1;
         self.solver
             .eigenvalues(&self.omega2, self.ka.as_ref(), beta)
+    }
+
+    /// Expects the first onset near `beta` (the mode-count loop passes the previous
+    /// count's β_cr; adding modes moves it by ≤ 0.2 % from the fourth count on): the
+    /// refinement of a bracket that holds `beta` probes it first, so it starts ≈ 1e-4
+    /// from the root instead of 5 %. The steps are not changed: landing them near
+    /// `beta` as well would halve a count's solves (Fig. 3 plate, 90 modes: 16 → 8) but
+    /// lets the march see complex intervals that its own steps span (a clamped [0]
+    /// plate's modes 3–4 from β = 103.6 to 132, stepped over at 40+ modes), so the
+    /// answer would depend on the previous count; see the README's open points.
+    pub fn guide(&mut self, beta: f64) {
+        self.guide = (beta.is_finite() && beta > 0.0).then_some(beta);
     }
 
     /// Number of decoupled blocks of Ω² + β K̄a the solves work on.
@@ -402,6 +417,7 @@ impl March {
             if ev.onset { c.0 && c.1 } else { !c.0 && !c.1 }
         };
         let (mut lo, mut hi) = (self.beta, nb);
+        let mut probe = self.guide.filter(|&g| g > lo && g < hi);
         let (mut lam_lo, mut lam_hi) = (self.lam.clone(), lam_nb.to_vec());
         // f > 0 on the old side, < 0 on the new one.
         let sign = if ev.onset { 1.0 } else { -1.0 };
@@ -409,7 +425,9 @@ impl March {
         let mut side = 0i8;
         while hi - lo > tol * hi {
             let pad = 0.5 * tol * hi;
-            let x = if f_lo > 0.0 && f_hi < 0.0 {
+            let x = if let Some(g) = probe.take() {
+                g
+            } else if f_lo > 0.0 && f_hi < 0.0 {
                 lo + (hi - lo) * f_lo / (f_lo - f_hi)
             } else {
                 0.5 * (lo + hi)
@@ -534,6 +552,36 @@ mod tests {
         m.run(Stop::Limit).unwrap();
         assert_eq!(m.found().len(), 1);
         assert_eq!(m.beta(), 10.0);
+    }
+
+    /// A guide near the onset changes neither the onset (to the refine tolerance) nor
+    /// the steps, and saves refinement solves.
+    #[test]
+    fn guide_probes_the_bracket_first() {
+        let ka = Mat::from_fn(2, 2, |i, j| match (i, j) {
+            (0, 1) => 1.0,
+            (1, 0) => -1.0,
+            _ => 0.0,
+        });
+        let s = CoalescenceSearch {
+            beta_max: 10.0,
+            refine_tolerance: 1e-9,
+            record_loci: false,
+            stop: Stop::Limit,
+            trusted: 2,
+        };
+        let run = |guide: Option<f64>| {
+            let mut m = March::new(&[1.0, 4.0], ka.as_ref(), &s);
+            if let Some(g) = guide {
+                m.guide(g);
+            }
+            m.run(Stop::FirstOnset { min_strength: 0.0 }).unwrap();
+            (m.found()[0].beta_onset, m.solves())
+        };
+        let (plain, n_plain) = run(None);
+        let (guided, n_guided) = run(Some(1.5 * (1.0 + 1e-4)));
+        assert!((plain - 1.5).abs() <= 2e-9 * 1.5 && (guided - 1.5).abs() <= 2e-9 * 1.5);
+        assert!(n_guided < n_plain, "{n_guided} vs {n_plain} solves");
     }
 
     /// A hump: K̄a couples the pair and a diagonal term separates them again, so the

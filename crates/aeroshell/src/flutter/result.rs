@@ -277,6 +277,9 @@ pub(super) fn count_loop(
     let mut converged = fixed;
     for &n in &counts {
         let mut march = March::new(&red.modes.omega2[..n], sub(&red.ka, n).as_ref(), &search(n));
+        if let Some(b) = history.last().and_then(|s| s.beta_cr) {
+            march.guide(b);
+        }
         march.run(first_onset)?;
         if !rerun {
             history.push(ModeCountStep {
