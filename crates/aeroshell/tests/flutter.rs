@@ -105,6 +105,60 @@ fn seed_table2_against_ritz() {
     }
 }
 
+/// A complex interval that one march step would span is found: the clamped [0] plate of
+/// the seed's Fig. 1 (E1/E2 = 5) has modes 3–4 complex from β ≈ 104 to 132 (a weak hump,
+/// strength 1.2e-3), before the strong modes 1–3 onset at ≈ 287.5. One step went from 35
+/// to 141 and the pair came out swapped; the loop reported 287.5 from 40 modes on. Now
+/// the hump is β_cr at every count of the loop from 12 on (within 0.5 %), with the strong
+/// onset beside it as `first_strong`. Against the independent Ritz solution (10 × 10
+/// functions, full Ritz space, its own march with steps ≤ 10 % of β; 12 × 12 agrees to
+/// 2e-6): the onset is set by the 2.7 % gap between modes 3 and 4, which the mesh resolves
+/// less well than the frequencies themselves (8 × 8: gap 90.1 rad/s against 94.3), so it
+/// converges from below, −2.4 %, −0.48 %, −0.15 % on 8², 12², 16², and the 16 × 16 value
+/// is checked to 0.5 %.
+#[test]
+fn hump_inside_one_step_is_found() {
+    let m = aeroshell::laminate::Material::new(5.0e6, 1.0e6, 0.35e6, 0.3, 0.15e-3).unwrap();
+    let wall = Wall::from_plies(m.e1, m.e2, m.g12, m.nu12, m.rho, &[0.0], 0.1);
+    let (ritz, _) = plate_flutter(&wall, 10.0, 10.0, true, 10, 0.0).unwrap();
+    let solve = |nx: usize| {
+        flutter(
+            Laminate::from_angles(m, &[0.0], 0.1).unwrap(),
+            EdgeCondition::Clamped,
+            nx,
+            0.0,
+        )
+    };
+    let r = solve(8);
+    let fe = r.beta_cr.unwrap();
+    let history: Vec<_> = r
+        .info
+        .history
+        .iter()
+        .map(|s| (s.modes, s.beta_cr))
+        .collect();
+    println!(
+        "clamped [0], 8 x 8: {fe:.3} {:?} strength {:?}, first strong {:?}; Ritz {ritz:.3}; {history:?}",
+        r.coalescing_modes,
+        r.strength,
+        r.first_strong.as_ref().map(|c| (c.modes, c.beta_onset))
+    );
+    assert_eq!(r.coalescing_modes, Some((3, 4)));
+    for s in r.info.history.iter().filter(|s| s.modes >= 12) {
+        assert!(rel(s.beta_cr.unwrap(), fe) < 5e-3, "{history:?}");
+    }
+    let strong = r.first_strong.expect("a strong coalescence");
+    assert!(
+        strong.beta_onset > 2.5 * fe && strong.strength > 0.01,
+        "{strong:?}"
+    );
+    let fine: Vec<f64> = [12, 16].map(|nx| solve(nx).beta_cr.unwrap()).to_vec();
+    println!("12 x 12: {:.3}, 16 x 16: {:.3}", fine[0], fine[1]);
+    assert!(fe < fine[0] && fine[0] < fine[1] && fine[1] < ritz);
+    assert!(rel(fine[1], ritz) < 5e-3, "FE {} Ritz {ritz}", fine[1]);
+    assert!(rel(fe, ritz) < 3e-2, "FE {fe} Ritz {ritz}");
+}
+
 /// Flow-angle symmetries: β_cr(ψ) = β_cr(ψ + 180°) for any plate (reversing the flow
 /// transposes the aerodynamic coupling), β_cr(ψ) = β_cr(−ψ) for a specially orthotropic one.
 #[test]

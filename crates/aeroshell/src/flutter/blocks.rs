@@ -96,6 +96,12 @@ impl BlockSolver {
         self.groups.len()
     }
 
+    /// The branches of each block, ascending; [`BlockSolver::eigenvalues`] returns the
+    /// blocks' eigenvalues in this order, block after block.
+    pub(crate) fn groups(&self) -> &[Vec<usize>] {
+        &self.groups
+    }
+
     /// The eigenvalues ω² of Ω² + β K̄a (n of them, a complex pair as two adjacent
     /// conjugates), block after block; the order is not that of the branches.
     pub(crate) fn eigenvalues(

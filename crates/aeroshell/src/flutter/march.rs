@@ -268,20 +268,79 @@ impl March {
         (self.found, self.loci)
     }
 
-    fn eigenvalues(&mut self, beta: f64) -> Result<Vec<c64>> {
+    /// The eigenvalues at `beta`, entry i continuing branch i from its prediction
+    /// `pred[i]`; each block's eigenvalues are matched to its own branches only (an
+    /// eigenvalue of one block cannot continue a branch of another).
+    fn tracked(&mut self, beta: f64, pred: &[c64]) -> Result<Vec<c64>> {
         self.solves += 1;
-        self.solver
-            .eigenvalues(&self.omega2, self.ka.as_ref(), beta)
+        let lam = self
+            .solver
+            .eigenvalues(&self.omega2, self.ka.as_ref(), beta)?;
+        let groups = self.solver.groups();
+        if groups.len() == 1 {
+            return Ok(match_branches(pred, &lam));
+        }
+        let mut out = vec![c64::new(0.0, 0.0); lam.len()];
+        let mut start = 0;
+        for g in groups {
+            let p: Vec<c64> = g.iter().map(|&i| pred[i]).collect();
+            let m = match_branches(&p, &lam[start..start + g.len()]);
+            for (&i, z) in g.iter().zip(m) {
+                out[i] = z;
+            }
+            start += g.len();
+        }
+        Ok(out)
+    }
+
+    /// Whether a complex interval of a coupled pair of trusted branches may lie wholly
+    /// inside the step of length `h` to `new`, real at both ends. Two branches of one
+    /// block cannot pass each other and stay real (they meet and turn complex, or veer
+    /// apart), so a pair that changed order did one of the two inside the step, and
+    /// the step cannot tell which (seen: a clamped [0] plate's modes 3–4, complex from
+    /// β = 103.6 to 132, inside one step from 35 to 141, came out swapped). A pair in
+    /// its order may also have dipped under: its discriminant D = (λj − λi)², smooth
+    /// through a coalescence and negative inside, is modelled by the quadratic through
+    /// D and D′ at the start and D at the end, and an interior minimum below zero says
+    /// so. Branches of different blocks cross freely and are not looked at.
+    fn may_hide_interval(&self, new: &[c64], h: f64) -> bool {
+        let t = self.search.trusted.min(new.len());
+        let thr = complex_threshold(new);
+        let real = |k: usize| k < t && !self.state[k] && new[k].im.abs() <= thr;
+        for g in self.solver.groups() {
+            let idx: Vec<usize> = g.iter().copied().filter(|&k| real(k)).collect();
+            for (a, &i) in idx.iter().enumerate() {
+                for &j in &idx[a + 1..] {
+                    let g0 = self.lam[j].re - self.lam[i].re;
+                    let g1 = new[j].re - new[i].re;
+                    if g0 * g1 < 0.0 {
+                        return true;
+                    }
+                    let d0 = g0 * g0;
+                    let d0p = 2.0 * g0 * (self.dlam[j].re - self.dlam[i].re);
+                    let c = (g1 * g1 - d0 - d0p * h) / (h * h);
+                    if c > 0.0 && d0p < 0.0 {
+                        let tm = -d0p / (2.0 * c);
+                        if tm < h && d0 + d0p * tm + c * tm * tm < 0.0 {
+                            return true;
+                        }
+                    }
+                }
+            }
+        }
+        false
     }
 
     /// Expects the first onset near `beta` (the mode-count loop passes the previous
-    /// count's β_cr; adding modes moves it by ≤ 0.2 % from the fourth count on): the
-    /// refinement of a bracket that holds `beta` probes it first, so it starts ≈ 1e-4
-    /// from the root instead of 5 %. The steps are not changed: landing them near
-    /// `beta` as well would halve a count's solves (Fig. 3 plate, 90 modes: 16 → 8) but
-    /// lets the march see complex intervals that its own steps span (a clamped [0]
-    /// plate's modes 3–4 from β = 103.6 to 132, stepped over at 40+ modes), so the
-    /// answer would depend on the previous count; see the README's open points.
+    /// count's β_cr; adding modes moves it by ≤ 0.2 % from the fourth count on): a step
+    /// that would pass 0.98 or 1.02 × `beta` ends there instead, and the refinement of a
+    /// bracket that holds `beta` probes it first. Steps only get shorter and the bracket
+    /// logic is unchanged; the march saves the halvings that a step over the onset costs
+    /// and the refinement starts ≈ 1e-4 from the root instead of 5 % (Fig. 3 plate,
+    /// 90 modes: 16 → 8 solves; its 19-angle sweep 3.4 → 2.0 × one angle). The onsets
+    /// agree with the unguided search's to the refine tolerance on all of `cases/` but
+    /// two points of 760 angle-ply shell points, unconverged ones whose loop then settles
+    /// on a different count.
     pub fn guide(&mut self, beta: f64) {
         self.guide = (beta.is_finite() && beta > 0.0).then_some(beta);
     }
@@ -307,16 +366,29 @@ impl March {
                 safe_step(&self.lam, &self.dlam, &self.state, s.trusted).min(3.0 * self.last_step)
             };
             let mut step = rule.clamp(dmin, dmax).min(limit - self.beta);
+            if let Some(g) = self.guide {
+                let mark = [0.98 * g, 1.02 * g]
+                    .into_iter()
+                    .find(|&m| self.beta < m - dmin && self.beta + step > m);
+                if let Some(m) = mark {
+                    step = m - self.beta;
+                }
+            }
             // A step over a change of state is halved until it spans at most 5 % of β:
             // across a long step the branches that change state (and their neighbours)
             // cannot be told apart by continuity.
             let (nb, new, events) = loop {
                 let nb = self.beta + step;
-                let new = match_branches(
-                    &predict(&self.lam, &self.dlam, step),
-                    &self.eigenvalues(nb)?,
-                );
+                let new = self.tracked(nb, &predict(&self.lam, &self.dlam, step))?;
                 let events = self.events(&new, &complex_state(&new));
+                if events.is_empty()
+                    && self.beta > 0.0
+                    && 0.5 * step >= dmin
+                    && self.may_hide_interval(&new, step)
+                {
+                    step *= 0.5;
+                    continue;
+                }
                 if events.is_empty()
                     || self.beta == 0.0
                     || step <= 0.05 * self.beta
@@ -439,7 +511,7 @@ impl March {
                 .zip(&lam_hi)
                 .map(|(l, h)| l + (h - l) * t)
                 .collect();
-            let m = match_branches(&pred, &self.eigenvalues(x)?);
+            let m = self.tracked(x, &pred)?;
             let fx = (sign * disc(&m)).abs();
             if is_new(&m) {
                 hi = x;
