@@ -136,7 +136,8 @@ fn groups(out: &RunOutput) -> Vec<(String, Vec<usize>)> {
 }
 
 /// `beta_star_cr.svg` and `omega_star_cr.svg` (none unless one key is swept or the sweep
-/// minimises); each curve's minimum β* is circled.
+/// minimises); each curve's minimum β* is circled. A one-key sweep in which a weaker
+/// coalescence comes first at some point draws the first strong one beside it.
 pub fn curve_svgs(out: &RunOutput) -> io::Result<Vec<(String, String)>> {
     let groups = groups(out);
     let Some(key) = out.sweep_keys.last().filter(|_| !groups.is_empty()) else {
@@ -156,12 +157,37 @@ pub fn curve_svgs(out: &RunOutput) -> io::Result<Vec<(String, String)>> {
             })
             .collect()
     };
-    let beta = curve(&|p| p.beta_star_cr);
-    let omega = curve(&|p| p.omega_star_cr);
+    let mut beta = curve(&|p| p.beta_star_cr);
+    let mut omega = curve(&|p| p.omega_star_cr);
     let minima: Vec<(f64, f64)> = beta
         .iter()
         .filter_map(|(_, p)| p.iter().copied().min_by(|a, b| a.1.total_cmp(&b.1)))
         .collect();
+    // A one-key sweep also draws the first strong coalescence where a weaker one comes
+    // first somewhere (the seed's curves follow the strong ones: README, Fig. 1).
+    if let [(label, _)] = &groups[..]
+        && label.is_empty()
+    {
+        let strong_beta = curve(&|p| p.first_strong.as_ref().map(|c| c.beta_star_onset));
+        let strong_omega = curve(&|p| {
+            let c = p.first_strong.as_ref()?;
+            Some(c.omega * p.omega_star_cr? / p.omega_cr_rad_s?)
+        });
+        let differs = out.points.iter().any(|p| {
+            p.first_strong
+                .as_ref()
+                .is_some_and(|c| Some(c.beta_star_onset) != p.beta_star_cr)
+        });
+        if differs {
+            for (main, strong) in [(&mut beta, strong_beta), (&mut omega, strong_omega)] {
+                main[0].0 = "first coalescence (β_cr)".into();
+                main.push((
+                    "first strong coalescence (strength ≥ 0.01)".into(),
+                    strong.into_iter().next().map(|c| c.1).unwrap_or_default(),
+                ));
+            }
+        }
+    }
     let mut files = Vec::new();
     for (name, title, y, curves, marks) in [
         (

@@ -82,3 +82,47 @@ fn flow_angle_sweep_runs_in_order_and_writes_results() {
         assert!(names.iter().any(|x| x == n), "{n} missing from {names:?}");
     }
 }
+
+/// Where a weak coalescence comes first (the clamped [0] plate of the seed's Fig. 1: modes
+/// 3–4 at β* ≈ 104, the strong onset at ≈ 288), the β*_cr and ω*_cr plots of a one-key
+/// sweep draw the first strong coalescence beside β_cr; where they coincide (the plate
+/// flow sweep) they do not.
+#[test]
+fn curve_plots_add_the_first_strong_coalescence_where_it_differs() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../cases/fig01_unidirectional_theta_clamped.toml"
+    );
+    let src = std::fs::read_to_string(path).unwrap();
+    let src = src
+        .lines()
+        .map(|l| match l.starts_with("theta_deg = ") {
+            true => "theta_deg = [0, 15]",
+            false => l,
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let out = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();
+    let p = &out.points[0];
+    let strong = p.first_strong.as_ref().unwrap();
+    assert!(
+        strong.beta_star_onset > 2.0 * p.beta_star_cr.unwrap(),
+        "{p:?}"
+    );
+    let dir = scratch("plate-strong-curve");
+    write_outputs(&out, &dir, true, false).unwrap();
+    for name in ["beta_star_cr.svg", "omega_star_cr.svg"] {
+        let svg = std::fs::read_to_string(dir.join(name)).unwrap();
+        assert!(svg.contains("first strong coalescence"), "{name}");
+    }
+
+    let out = run_case(
+        &Case::from_toml_str(&plate_flow_sweep()).unwrap(),
+        &RunOptions::default(),
+    )
+    .unwrap();
+    let dir = scratch("plate-no-strong-curve");
+    write_outputs(&out, &dir, true, false).unwrap();
+    let svg = std::fs::read_to_string(dir.join("beta_star_cr.svg")).unwrap();
+    assert!(!svg.contains("first strong coalescence"));
+}
