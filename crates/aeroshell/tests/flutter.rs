@@ -775,3 +775,100 @@ fn ss_plate_small_modal_damping_limit_is_15_percent_below_coalescence() {
     let drop = 1.0 - limit / undamped;
     assert!((0.14..0.16).contains(&drop), "drop {drop}");
 }
+
+/// The march's first coalescence (of any strength) against a brute-force search that
+/// knows nothing of step control or branch tracking: 4000 uniform samples of β up to
+/// 1.02 × the march's onset, each solved by faer's general eigen-solver, and the first
+/// sample with a complex eigenvalue below the trusted cut (midway between ω² of the last
+/// trusted and the first untrusted mode) bisected 40 times. The cases are ones where weak
+/// humps come first: the clamped [0] and [45] plates of the seed's Fig. 1 (modes 3–4
+/// closing again at 132; modes 6–7 at strength 1.3e-4) and a [(±40)2]s cylinder strip at
+/// n = 7 (the seed's Fig. 9). Agreement to the march's refine tolerance (measured
+/// ≤ 5e-7; asserted 1e-5), and the scan finds nothing earlier. The march before its
+/// crossing rule reported the clamped [0] plate's 287.6 on 60 modes.
+#[test]
+fn march_agrees_with_a_uniform_scan() {
+    use super::reference::numerics::eigenvalues_seq;
+    use aeroshell::eigen::EigenOptions;
+    use aeroshell::flutter::{CoalescenceSearch, ModalBasis, Stop, coalescences};
+    use aeroshell::laminate::Material;
+    use aeroshell::mesh::Boundary;
+    use aeroshell::{CircumferentialModel, Geometry, Model, ModelOptions};
+    use faer::Mat;
+    let unidirectional = Material::new(5.0e6, 1.0e6, 0.35e6, 0.3, 0.15e-3).unwrap();
+    let plate = |angle: f64| {
+        square_plate(
+            Laminate::from_angles(unidirectional, &[angle], 0.1).unwrap(),
+            EdgeCondition::Clamped,
+            8,
+        )
+    };
+    let graphite = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
+    let strip = Model::new(
+        Geometry::Cylinder {
+            length: 40.0,
+            radius: 20.0,
+        },
+        Laminate::from_layup(graphite, "[(±θ)2]s", 0.04, &[("θ", 40.0)]).unwrap(),
+        Boundary::all(EdgeCondition::SimplySupported),
+        ModelOptions {
+            n: Some(7),
+            circumferential: CircumferentialModel::SymmetricStrip,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    for (name, model, computed, count) in [
+        ("clamped [0]", plate(0.0), 60, 60),
+        ("clamped [45]", plate(45.0), 60, 60),
+        ("[(±40)2]s strip, n = 7", strip, 120, 27),
+    ] {
+        let (modes, _) = model.modes(computed, &EigenOptions::default()).unwrap();
+        let red = ModalBasis::new(&model, &modes)
+            .unwrap()
+            .reduced(&Flow::default());
+        let n = red.len().min(count);
+        let om = &red.modes.omega2[..n];
+        let ka = red.ka.submatrix(0, 0, n, n).to_owned();
+        let trusted = (2 * n).div_ceil(3);
+        let wmax = om.iter().copied().fold(0.0, f64::max);
+        let search = CoalescenceSearch {
+            beta_max: 4.0 * wmax / ka.norm_l2(),
+            refine_tolerance: 1e-6,
+            record_loci: false,
+            stop: Stop::FirstOnset { min_strength: 0.0 },
+            trusted,
+        };
+        let (found, _) = coalescences(om, ka.as_ref(), &search).unwrap();
+        let march = found[0].beta_onset;
+        let cut = 0.5 * (om[trusted - 1] + om[trusted]);
+        let complex_below_cut = |beta: f64| {
+            let a = Mat::from_fn(n, n, |i, j| {
+                beta * ka[(i, j)] + if i == j { om[i] } else { 0.0 }
+            });
+            let e = eigenvalues_seq(&a);
+            let thr = 1e-7 * e.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            e.iter().any(|z| z.im.abs() > thr && z.re < cut)
+        };
+        let top = 1.02 * march;
+        let steps = 4000;
+        let first = (1..=steps)
+            .map(|k| top * k as f64 / steps as f64)
+            .find(|&b| complex_below_cut(b))
+            .expect("the scan finds the march's onset");
+        let (mut lo, mut hi) = (first - top / steps as f64, first);
+        for _ in 0..40 {
+            let m = 0.5 * (lo + hi);
+            if complex_below_cut(m) {
+                hi = m;
+            } else {
+                lo = m;
+            }
+        }
+        println!(
+            "{name}: march {march:.6} ({:?}, strength {:.1e}), scan {hi:.6}",
+            found[0].modes0, found[0].strength
+        );
+        assert!(rel(march, hi) < 1e-5, "{name}: march {march} scan {hi}");
+    }
+}
