@@ -6,7 +6,7 @@
 //! sparse Cholesky factorization of K − σM for large ones. Either way the returned
 //! modes are M-orthonormal Ritz vectors whose residuals are checked.
 
-mod block;
+pub(crate) mod block;
 mod dense;
 mod lanczos;
 pub mod nonsymmetric;

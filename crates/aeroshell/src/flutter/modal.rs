@@ -59,6 +59,59 @@ struct Projections {
     done: [OnceLock<Mat<f64>>; 4],
 }
 
+/// Relative spread of ω² within which kept modes count as one degenerate eigenspace.
+const DEGENERATE: f64 = 1e-9;
+
+/// Rotates each degenerate cluster of kept modes (ω² equal within 1e-9) onto the
+/// eigenvectors of S = K̄1ᵀ K̄1 restricted to it, in descending order of S. Any orthonormal basis of a degenerate
+/// eigenspace is a set of natural modes, and the eigen-solver returns an arbitrary one;
+/// on a square isotropic plate the pair (1, 2), (2, 1) comes out mixed, the mix couples
+/// the spanwise families that the plate keeps apart, and the march cannot split K̄a
+/// into blocks ([`super::blocks`]). S commutes with every symmetry that K1 keeps, and
+/// the pure modes of such a pair have no common K̄1 partner (S is diagonal on them)
+/// and different couplings (distinct entries), so its eigenvectors are the pure modes.
+/// Where S is itself degenerate on a cluster the rotation is merely another valid basis.
+/// Ω² is unchanged; the mode shapes `phi` are rotated with it. `k1` projects an
+/// operator on a DOF-space basis.
+fn adapt_degenerate(
+    phi: &mut Mat<f64>,
+    omega2: &[f64],
+    k1: impl Fn(faer::MatRef<'_, f64>) -> Mat<f64>,
+) -> Result<()> {
+    let n = omega2.len();
+    let mut clusters = Vec::new();
+    let mut start = 0;
+    for i in 1..=n {
+        let split = i == n || omega2[i] - omega2[start] > DEGENERATE * omega2[i].abs();
+        if split {
+            if i - start > 1 {
+                clusters.push(start..i);
+            }
+            start = i;
+        }
+    }
+    if clusters.is_empty() {
+        return Ok(());
+    }
+    let ka = k1(phi.as_ref());
+    for c in clusters {
+        let k = c.len();
+        let s = Mat::from_fn(k, k, |a, b| {
+            (0..n)
+                .map(|r| ka[(r, c.start + a)] * ka[(r, c.start + b)])
+                .sum::<f64>()
+        });
+        let (_, u) =
+            crate::eigen::block::sym_eigen(s.as_ref(), faer::Par::Seq, "degenerate modes")?;
+        // The most strongly coupled first (descending S): on the square plate the
+        // streamwise (2, 1) before (1, 2), so the classical pair is "modes 1 and 2".
+        let u = Mat::from_fn(k, k, |r, j| u[(r, k - 1 - j)]);
+        let rotated = phi.subcols(c.start, k) * &u;
+        phi.subcols_mut(c.start, k).copy_from(&rotated);
+    }
+    Ok(())
+}
+
 impl Projections {
     fn get(&self, op: AeroOperator) -> &Mat<f64> {
         self.done[op as usize].get_or_init(|| self.operators.project(op, self.modes.phi.as_ref()))
@@ -135,11 +188,16 @@ impl ModalBasis {
                 "large enough to keep at least 2 elastic modes",
             ));
         }
-        let phi = Mat::from_fn(modes.vectors.nrows(), kept.len(), |r, c| {
+        let mut phi = Mat::from_fn(modes.vectors.nrows(), kept.len(), |r, c| {
             modes.vectors[(r, kept[c])]
         });
+        let omega2: Vec<f64> = kept.iter().map(|&i| modes.omega2[i]).collect();
+        let operators = model.aero_w_block();
+        adapt_degenerate(&mut phi, &omega2, |p| {
+            operators.project(AeroOperator::K1, p)
+        })?;
         let modes = Arc::new(KeptModes {
-            omega2: kept.iter().map(|&i| modes.omega2[i]).collect(),
+            omega2,
             kept,
             dropped,
             other_harmonics,
@@ -267,5 +325,74 @@ mod tests {
         assert_eq!(red.ka, ka);
         assert!(red.c0().norm_l2() > 0.0);
         assert_eq!(formed(&basis), [true; 4]);
+    }
+
+    /// The square simply supported isotropic plate's degenerate pairs ((1, 2) and (2, 1),
+    /// …) come out of the eigen-solver mixed; rotated onto the eigenvectors of K̄1ᵀ K̄1
+    /// the kept modes stay natural modes (Φᵀ M Φ = I, Φᵀ K Φ = Ω² to round-off) and K̄a
+    /// of a flow along x or y splits into blocks (40 modes: 7, 7, 7, 6 and 13; the
+    /// unrotated mix is one block of 40).
+    #[test]
+    fn degenerate_pairs_are_rotated_onto_the_flow_symmetry() {
+        let alu = Material::isotropic(10.0e6, 0.3, 2.588e-4).unwrap();
+        let model = Model::new(
+            Geometry::Plate {
+                length: 10.0,
+                width: 10.0,
+            },
+            Laminate::single(alu, 0.1).unwrap(),
+            Boundary::all(EdgeCondition::SimplySupported),
+            ModelOptions {
+                nx: Some(6),
+                ny: Some(6),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let (modes, _) = model.modes(40, &EigenOptions::default()).unwrap();
+        let w = &modes.omega2;
+        assert!(
+            (w[2] - w[1]).abs() <= 1e-9 * w[2],
+            "(1, 2) and (2, 1) degenerate"
+        );
+        let basis = ModalBasis::new(&model, &modes).unwrap();
+        let phi = &basis.modes.phi;
+        let n = phi.ncols();
+        let kphi = crate::assembly::spmm(model.stiffness(), phi.as_ref());
+        let mphi = crate::assembly::spmm(model.mass(), phi.as_ref());
+        let (k, m) = (phi.transpose() * &kphi, phi.transpose() * &mphi);
+        let wmax = basis.omega2().iter().copied().fold(0.0, f64::max);
+        for i in 0..n {
+            for j in 0..n {
+                let (ki, mi) = if i == j {
+                    (basis.omega2()[i], 1.0)
+                } else {
+                    (0.0, 0.0)
+                };
+                assert!((k[(i, j)] - ki).abs() <= 1e-9 * wmax, "K {i} {j}");
+                assert!((m[(i, j)] - mi).abs() <= 1e-9, "M {i} {j}");
+            }
+        }
+        let mut split = 0;
+        for psi in [0.0, 90.0] {
+            let red = basis.reduced(&Flow {
+                flow_angle_deg: psi,
+                ..Default::default()
+            });
+            let blocks = super::super::blocks::groups(red.ka.as_ref());
+            let largest = blocks.iter().map(|b| b.len()).max().unwrap();
+            assert!(
+                blocks.len() >= 4 && largest <= n / 2,
+                "psi {psi}: {blocks:?}"
+            );
+            split = blocks.len();
+        }
+        let mut raw = phi.clone();
+        for (c, &k) in basis.modes.kept.iter().enumerate() {
+            raw.col_mut(c).copy_from(modes.vectors.col(k));
+        }
+        let ka = model.aero_w_block().project(AeroOperator::K1, raw.as_ref());
+        let mixed = super::super::blocks::groups(ka.as_ref()).len();
+        assert!(mixed < split, "unrotated {mixed}, rotated {split} blocks");
     }
 }
