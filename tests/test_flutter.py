@@ -115,3 +115,32 @@ def test_curvature_correction_needs_mach(plate_laminate: ae.Laminate) -> None:
     assert corr.beta_cr != pytest.approx(plain.beta_cr, rel=1e-9)
     with pytest.raises(ae.InputError, match="aero.mach"):
         panel.flutter(curvature_correction=True)
+
+
+def test_wide_plate_loop_goes_past_120_modes() -> None:
+    """A wide SS [0] graphite–epoxy plate in flow across its short side (10 × 30): the
+    loop goes on past 120 modes to converge, within 1e-3 of the Navier–Galerkin value
+    578.909 (the Rust test `flutter::wide_orthotropic_plates_converge_against_navier`)."""
+    mat = ae.Material(e1=20.0e6, e2=1.4e6, g12=0.8e6, nu12=0.3, rho=0.148e-3)
+    model = ae.Model(ae.Plate(10.0, 30.0), ae.Laminate.single(mat, 0.1), ae.BoundaryConditions("simply_supported"))
+    r = model.flutter()
+    assert r.converged and r.modes_used > 120
+    assert r.beta_cr == pytest.approx(578.909, rel=1e-3)
+    assert [s.modes for s in r.history][-3:] == [120, 180, 270]
+
+
+def test_weak_hump_comes_first_with_the_strong_onset_beside_it() -> None:
+    """The clamped [0] plate of the seed's Fig. 1 (E1/E2 = 5): modes 3–4 coalesce weakly
+    at β ≈ 103.6 and split again near 132, before the strong modes 1–3 onset near 287.6
+    (the Rust tests `flutter::hump_inside_one_step_is_found` and
+    `flutter::march_agrees_with_a_uniform_scan`)."""
+    mat = ae.Material(e1=5.0e6, e2=1.0e6, g12=0.35e6, nu12=0.3, rho=0.15e-3)
+    bc = ae.BoundaryConditions("clamped")
+    res = ae.Model(ae.Plate(10.0, 10.0), ae.Laminate.single(mat, 0.1), bc, nx=8, ny=8).flutter()
+    assert res.coalescing_modes == (3, 4)
+    assert res.beta_cr == pytest.approx(103.59, rel=1e-3)
+    first = res.coalescences[0]
+    assert first.beta_end is not None and first.beta_end == pytest.approx(132.04, rel=1e-3)
+    assert res.strength is not None and res.strength < 0.01
+    assert res.first_strong is not None and res.first_strong.modes == (1, 3)
+    assert res.first_strong.beta_onset == pytest.approx(287.58, rel=1e-3)
