@@ -195,6 +195,8 @@ impl PointRecord {
             "lambda_cr" => self.lambda_cr,
             "omega_cr_rad_s" => self.omega_cr_rad_s,
             "omega_star_cr" => self.omega_star_cr,
+            "strong_beta_cr" => self.first_strong.as_ref().map(|c| c.beta_onset),
+            "strong_beta_star_cr" => self.first_strong.as_ref().map(|c| c.beta_star_onset),
             _ => {
                 if let Some(k) = name.strip_prefix("frequency_star_") {
                     nth(&self.frequency_star, k)
@@ -252,6 +254,18 @@ pub(crate) mod tests {
         assert_eq!(r.quantity("frequency_0"), None);
         assert_eq!(r.quantity("frequency_4"), None);
         assert_eq!(r.quantity("lambda_cr"), None);
+        assert_eq!(r.quantity("strong_beta_cr"), None);
+        r.first_strong = Some(CoalescenceRecord {
+            modes: [1, 2],
+            beta_onset: 30.0,
+            beta_star_onset: 300.0,
+            beta_end: None,
+            omega: 5.0,
+            strength: 0.02,
+        });
+        assert_eq!(r.quantity("strong_beta_cr"), Some(30.0));
+        assert_eq!(r.quantity("strong_beta_star_cr"), Some(300.0));
+        r.first_strong = None;
         let j = serde_json::to_string(&r).unwrap();
         assert!(
             j.starts_with(r#"{"index":3,"theta_deg":22.5,"n":9,"status":"ok","#),

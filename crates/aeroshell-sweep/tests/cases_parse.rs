@@ -183,7 +183,15 @@ fn selected_sweeps_have_the_seeds_values() {
 
     let fig08 = load("fig08_cylinder_0pmtheta90_theta.toml");
     let min = &fig08.sweep.as_ref().expect("sweep").minimize;
-    assert_eq!(min, &["beta_cr", "frequency_1", "frequency_2"]);
+    assert_eq!(
+        min,
+        &[
+            "beta_cr",
+            "frequency_1",
+            "frequency_2",
+            "strong_beta_star_cr"
+        ]
+    );
     let p = &plan(&fig08).expect("plans")[2 * 25];
     assert_eq!(
         (p.param("theta_deg"), p.param("n")),
