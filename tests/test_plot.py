@@ -27,6 +27,10 @@ def test_sweep_curve() -> None:
     assert len(ax.lines) == 2  # one per flow angle
     ax = plot.sweep_curve(s, "theta_deg", "frequency_1", by=[])
     assert len(ax.lines) == 1
+    ax = plot.sweep_curve(s, "theta_deg", "strong_beta_star_cr")
+    strong = [p["first_strong"]["beta_star_onset"] for p in s.points if p.get("first_strong")]
+    drawn = [y for line in ax.lines for y in line.get_ydata()]
+    assert strong and sorted(drawn) == pytest.approx(sorted(strong))
     plt.close("all")
 
 

@@ -68,8 +68,9 @@ def sweep_curve(
 ) -> Axes:
     """``y`` against ``x`` over a sweep's points (e.g. ``x="theta_deg"``, ``y="lambda_cr"``).
 
-    ``y`` may be any numeric record key, or ``frequency_K`` for the K-th natural
-    frequency. The points are grouped into one line per combination of the keys in
+    ``y`` may be any numeric record key, ``frequency_K`` for the K-th natural
+    frequency, or ``strong_beta_cr`` / ``strong_beta_star_cr`` for the onset of the first
+    strong coalescence (the sweep CLI's quantities of the same names). The points are grouped into one line per combination of the keys in
     ``by`` (default: every other swept key). Points without a value (no flutter, failed)
     are left out."""
     ax = _axes(ax)
@@ -102,7 +103,11 @@ def _value(p: dict[str, Any], y: str) -> float | None:
         freqs = p.get("frequencies_rad_s") or []
         k = int(y[len("frequency_") :])
         return float(freqs[k - 1]) if 0 < k <= len(freqs) else None
-    v = p.get(y)
+    if y in ("strong_beta_cr", "strong_beta_star_cr"):
+        strong = p.get("first_strong") or {}
+        v = strong.get("beta_onset" if y == "strong_beta_cr" else "beta_star_onset")
+    else:
+        v = p.get(y)
     return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else None
 
 
