@@ -381,11 +381,8 @@ impl March {
                 let nb = self.beta + step;
                 let new = self.tracked(nb, &predict(&self.lam, &self.dlam, step))?;
                 let events = self.events(&new, &complex_state(&new));
-                if events.is_empty()
-                    && self.beta > 0.0
-                    && 0.5 * step >= dmin
-                    && self.may_hide_interval(&new, step)
-                {
+                // Also with an event in the step: another pair may hide an earlier one.
+                if self.beta > 0.0 && 0.5 * step >= dmin && self.may_hide_interval(&new, step) {
                     step *= 0.5;
                     continue;
                 }
