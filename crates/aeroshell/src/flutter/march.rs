@@ -9,6 +9,12 @@
 //! falsi (Illinois) on d brackets β* to the requested precision in a few solves,
 //! where bisection needs ≈ 20.
 //!
+//! A step that ends with every trusted branch in its old state can still span a whole
+//! complex interval; a coupled pair that swapped order or whose discriminant may have
+//! dipped below zero inside it shortens the step (`may_hide_interval`). The eigenvalues
+//! come block by block where K̄a decouples ([`super::blocks`]), and branches are matched
+//! within their block.
+//!
 //! The march is resumable ([`March::run`]): the mode-count loop stops it at the first
 //! onset, and the basis it settles on carries on from there to the final stop without
 //! marching again from β = 0.
