@@ -595,9 +595,9 @@ mod tests {
     use super::*;
 
     /// Two modes coupled antisymmetrically: Ω² = diag(1, 4), K̄a = [[0, 1], [−1, 0]];
-    /// λ = 2.5 ± √(2.25 − β²) coalesces at β* = 1.5 exactly.
-    #[test]
-    fn two_mode_coalescence_is_refined_to_tolerance() {
+    /// λ = 2.5 ± √(2.25 − β²) coalesces at β* = 1.5 exactly. K̄a and a search to β = 10
+    /// refined to 1e-9.
+    fn antisymmetric_pair() -> (Mat<f64>, CoalescenceSearch) {
         let ka = Mat::from_fn(2, 2, |i, j| match (i, j) {
             (0, 1) => 1.0,
             (1, 0) => -1.0,
@@ -610,6 +610,13 @@ mod tests {
             stop: Stop::Limit,
             trusted: 2,
         };
+        (ka, s)
+    }
+
+    /// The pair of [`antisymmetric_pair`]: onset at 1.5 to the tolerance.
+    #[test]
+    fn two_mode_coalescence_is_refined_to_tolerance() {
+        let (ka, s) = antisymmetric_pair();
         let mut m = March::new(&[1.0, 4.0], ka.as_ref(), &s);
         m.run(Stop::FirstOnset { min_strength: 0.0 }).unwrap();
         let found = m.found().to_vec();
@@ -633,18 +640,7 @@ mod tests {
     /// the steps, and saves refinement solves.
     #[test]
     fn guide_probes_the_bracket_first() {
-        let ka = Mat::from_fn(2, 2, |i, j| match (i, j) {
-            (0, 1) => 1.0,
-            (1, 0) => -1.0,
-            _ => 0.0,
-        });
-        let s = CoalescenceSearch {
-            beta_max: 10.0,
-            refine_tolerance: 1e-9,
-            record_loci: false,
-            stop: Stop::Limit,
-            trusted: 2,
-        };
+        let (ka, s) = antisymmetric_pair();
         let run = |guide: Option<f64>| {
             let mut m = March::new(&[1.0, 4.0], ka.as_ref(), &s);
             if let Some(g) = guide {
