@@ -71,13 +71,13 @@ const DEGENERATE: f64 = 1e-9;
 /// the pure modes of such a pair have no common K̄1 partner (S is diagonal on them)
 /// and different couplings (distinct entries), so its eigenvectors are the pure modes.
 /// Where S is itself degenerate on a cluster the rotation is merely another valid basis.
-/// Ω² is unchanged; the mode shapes `phi` are rotated with it. `k1` projects an
-/// operator on a DOF-space basis.
+/// Ω² is unchanged; the mode shapes `phi` are rotated with it. `k1` projects K1 on a
+/// DOF-space basis; returns K̄1 of the rotated modes when there was a cluster.
 fn adapt_degenerate(
     phi: &mut Mat<f64>,
     omega2: &[f64],
     k1: impl Fn(faer::MatRef<'_, f64>) -> Mat<f64>,
-) -> Result<()> {
+) -> Result<Option<Mat<f64>>> {
     let n = omega2.len();
     let mut clusters = Vec::new();
     let mut start = 0;
@@ -91,9 +91,9 @@ fn adapt_degenerate(
         }
     }
     if clusters.is_empty() {
-        return Ok(());
+        return Ok(None);
     }
-    let ka = k1(phi.as_ref());
+    let mut ka = k1(phi.as_ref());
     for c in clusters {
         let k = c.len();
         let s = Mat::from_fn(k, k, |a, b| {
@@ -108,8 +108,13 @@ fn adapt_degenerate(
         let u = Mat::from_fn(k, k, |r, j| u[(r, k - 1 - j)]);
         let rotated = phi.subcols(c.start, k) * &u;
         phi.subcols_mut(c.start, k).copy_from(&rotated);
+        // K̄1 of the rotated modes, Qᵀ K̄1 Q, so that it is not projected again.
+        let cols = ka.subcols(c.start, k) * &u;
+        ka.subcols_mut(c.start, k).copy_from(&cols);
+        let rows = u.transpose() * ka.subrows(c.start, k);
+        ka.subrows_mut(c.start, k).copy_from(&rows);
     }
-    Ok(())
+    Ok(Some(ka))
 }
 
 impl Projections {
@@ -193,7 +198,7 @@ impl ModalBasis {
         });
         let omega2: Vec<f64> = kept.iter().map(|&i| modes.omega2[i]).collect();
         let operators = model.aero_w_block();
-        adapt_degenerate(&mut phi, &omega2, |p| {
+        let k1 = adapt_degenerate(&mut phi, &omega2, |p| {
             operators.project(AeroOperator::K1, p)
         })?;
         let modes = Arc::new(KeptModes {
@@ -203,11 +208,15 @@ impl ModalBasis {
             other_harmonics,
             phi,
         });
+        let done: [OnceLock<Mat<f64>>; 4] = Default::default();
+        if let Some(k1) = k1 {
+            let _ = done[AeroOperator::K1 as usize].set(k1);
+        }
         Ok(Self {
             projections: Arc::new(Projections {
-                operators: Arc::clone(model.aero_w_block()),
+                operators: Arc::clone(operators),
                 modes: Arc::clone(&modes),
-                done: Default::default(),
+                done,
             }),
             modes,
         })
@@ -386,6 +395,14 @@ mod tests {
                 "psi {psi}: {blocks:?}"
             );
             split = blocks.len();
+        }
+        // K̄1 came rotated from the unrotated projection; it is that of the rotated modes.
+        let direct = model.aero_w_block().project(AeroOperator::K1, phi.as_ref());
+        let scale = direct.norm_max();
+        for i in 0..n {
+            for j in 0..n {
+                assert!((basis.k1()[(i, j)] - direct[(i, j)]).abs() <= 1e-12 * scale);
+            }
         }
         let mut raw = phi.clone();
         for (c, &k) in basis.modes.kept.iter().enumerate() {
