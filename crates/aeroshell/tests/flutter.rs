@@ -493,6 +493,40 @@ fn wide_orthotropic_plates_converge_against_navier() {
     }
 }
 
+/// The extension past `max_modes` is for plates and panels: a strip's bases and loops
+/// keep `max_modes` as their last count (its basis holds only the n-wave share).
+#[test]
+fn strips_do_not_extend_the_mode_count_loop() {
+    use aeroshell::flutter::FlutterBases;
+    use aeroshell::mesh::Boundary;
+    use aeroshell::{CircumferentialModel, Geometry, Model, ModelOptions};
+    let opts = FlutterOptions::default();
+    assert!(opts.extended_max_modes > opts.max_modes);
+    let strip = Model::new(
+        Geometry::Cylinder {
+            length: 40.0,
+            radius: 20.0,
+        },
+        Laminate::single(alu(), 0.04).unwrap(),
+        Boundary::all(EdgeCondition::SimplySupported),
+        ModelOptions {
+            n: Some(12),
+            circumferential: CircumferentialModel::SymmetricStrip,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let b = FlutterBases::new(&strip, &opts).unwrap();
+    assert_eq!(b.options().extended_max_modes, opts.max_modes);
+    let plate = square_plate(
+        Laminate::single(alu(), 0.1).unwrap(),
+        EdgeCondition::Clamped,
+        4,
+    );
+    let b = FlutterBases::new(&plate, &opts).unwrap();
+    assert_eq!(b.options().extended_max_modes, opts.extended_max_modes);
+}
+
 /// Angle-ply [±45]2s boron-epoxy square plates (D16, D26 ≠ 0), simply supported and
 /// clamped, default 8 × 8 mesh, against the independent Ritz solution (12 × 12 functions
 /// per field, in-plane fields and the 16/26 terms included): within 0.1 % (measured 0.07 %

@@ -122,8 +122,8 @@ pub struct FlutterOptions {
     /// family come one per 25–90 modes (a [0] graphite–epoxy 10 × 50 plate: 572.3 at
     /// 120 modes, −0.8 %, and 576.9 at 405, within 0.02 % of the Galerkin value). Its
     /// marches stay cheap where the flow decouples the modes (`blocks`); the natural
-    /// modes are the cost. Shells of revolution stop at `max_modes` (their strips keep
-    /// only the n-wave share of a basis).
+    /// modes are the cost. Strips (symmetric or cyclic) stop at `max_modes`: they keep
+    /// only the n-wave share of a basis.
     pub extended_max_modes: usize,
     /// Relative change of β_cr that counts as converged: the last mode count must agree
     /// this well with each of the two before it.
@@ -244,6 +244,24 @@ fn check_flow_on(model: &Model, flow: &Flow) -> Result<()> {
     Ok(())
 }
 
+/// A shell of revolution modelled by a symmetric or cyclic strip (its basis keeps only
+/// the n-wave share of the natural modes).
+fn is_strip(model: &Model) -> bool {
+    model.geometry().is_revolution()
+        && model.options().circumferential != crate::model::CircumferentialModel::Full
+}
+
+/// `opts` as the mode-count loop uses them on `model`: a strip stops at `max_modes`
+/// (its extension is switched off), so that the basis ladder and every loop over a
+/// given basis agree.
+fn loop_options(model: &Model, opts: &FlutterOptions) -> FlutterOptions {
+    let mut o = *opts;
+    if is_strip(model) {
+        o.extended_max_modes = o.max_modes;
+    }
+    o
+}
+
 /// `flutter.extend_past_strong`, when given, is finite and ≥ 1.
 fn check_extension(extend_past_strong: Option<f64>) -> Result<()> {
     match extend_past_strong {
@@ -297,8 +315,8 @@ impl<'m> FlutterBases<'m> {
         }
         // A strip of n waves also carries other harmonics, which the basis leaves out:
         // compute twice as many modes so that enough n-wave modes remain.
-        let strip = model.geometry().is_revolution()
-            && model.options().circumferential != crate::model::CircumferentialModel::Full;
+        let strip = is_strip(model);
+        let opts = &loop_options(model, opts);
         let factor = if strip { 2 } else { 1 };
         let limit = (opts.modes.unwrap_or(opts.max_modes) * factor).min(model.dofs());
         // Every other count of the mode-count loop from the fourth on (27, 60, 120 by
@@ -341,9 +359,7 @@ impl<'m> FlutterBases<'m> {
                 .collect()
         };
         sizes.push(limit);
-        if !strip && opts.modes.is_none() {
-            sizes.extend(result::extension_counts(opts, n));
-        }
+        sizes.extend(result::extension_counts(opts, n));
         sizes.dedup();
         Ok(Self {
             model,
@@ -509,6 +525,6 @@ impl Model {
         check_flow_on(self, flow)?;
         opts.validate()?;
         let reduced = ModalBasis::new(self, modes)?.reduced(flow);
-        result::solve(self, &reduced, einfo, flow, opts)
+        result::solve(self, &reduced, einfo, flow, &loop_options(self, opts))
     }
 }
