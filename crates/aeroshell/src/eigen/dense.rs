@@ -231,9 +231,76 @@ fn projected(
 /// The `count` largest eigenpairs (θ descending, vectors n × count) of the symmetric
 /// matrix `c` (lower triangle read): see [`Tridiagonal`].
 pub(crate) fn top_eigen(c: Mat<f64>, count: usize, par: Par) -> Result<(Vec<f64>, Mat<f64>)> {
-    let t = Tridiagonal::new(c)?;
-    let v = t.vectors(count, par);
-    Ok((t.theta[..count].to_vec(), v))
+    let t = TopEigen::new(c, count)?;
+    let v = t.of_t(0..t.count);
+    Ok((t.values().to_vec(), t.vectors(v, par)))
+}
+
+/// The `count` largest eigenpairs of a symmetric C: the tridiagonalisation C = Q T Qᵀ
+/// and the eigenvalues at once, the eigenvectors on demand — of T for a range of the
+/// pairs (inverse iteration), then a few of their rows in C (O(n² · rows),
+/// [`TopEigen::rows`]) or the whole vectors (O(n² · count), [`TopEigen::vectors`]).
+/// A Lanczos convergence check that does not end the iteration needs only the rows
+/// on the last block, of the pairs that converge last.
+pub(crate) struct TopEigen {
+    t: Tridiagonal,
+    count: usize,
+}
+
+impl TopEigen {
+    /// Tridiagonalises `c` and finds its eigenvalues.
+    pub(crate) fn new(c: Mat<f64>, count: usize) -> Result<Self> {
+        let t = Tridiagonal::new(c)?;
+        let count = count.min(t.theta.len());
+        Ok(Self { t, count })
+    }
+
+    /// The `count` largest eigenvalues, descending.
+    pub(crate) fn values(&self) -> &[f64] {
+        &self.t.theta[..self.count]
+    }
+
+    /// Eigenvectors of T for the pairs `pairs` (of the `count` largest; a cluster of
+    /// repeated eigenvalues is orthogonalised within the range only).
+    pub(crate) fn of_t(&self, pairs: std::ops::Range<usize>) -> Mat<f64> {
+        tridiagonal_vectors(&self.t.d, &self.t.e, &self.t.theta[pairs])
+    }
+
+    /// Rows `first .. first + rows` of the eigenvectors of C whose eigenvectors of T
+    /// are `v`: Eᵀ Q V with E those unit vectors, Qᵀ E by the Householder sequence on
+    /// `rows` columns.
+    pub(crate) fn rows(&self, first: usize, rows: usize, v: MatRef<'_, f64>) -> Mat<f64> {
+        use faer::linalg::householder;
+        let n = self.t.d.len();
+        let mut x = Mat::<f64>::zeros(n, rows);
+        for l in 0..rows {
+            x[(first + l, l)] = 1.0;
+        }
+        if n > 1 {
+            let bs = self.t.h.nrows();
+            let mut mem = MemBuffer::new(
+                householder::apply_block_householder_sequence_transpose_on_the_left_in_place_scratch::<f64>(
+                    n - 1,
+                    bs,
+                    rows,
+                ),
+            );
+            householder::apply_block_householder_sequence_transpose_on_the_left_in_place_with_conj(
+                self.t.c.as_ref().submatrix(1, 0, n - 1, n - 1),
+                self.t.h.as_ref(),
+                Conj::No,
+                x.as_mut().subrows_mut(1, n - 1),
+                Par::Seq,
+                MemStack::new(&mut mem),
+            );
+        }
+        x.transpose() * v
+    }
+
+    /// The eigenvectors of C whose eigenvectors of T are `v` (n × v.ncols()).
+    pub(crate) fn vectors(&self, v: Mat<f64>, par: Par) -> Mat<f64> {
+        self.t.back_transform(v, par)
+    }
 }
 
 /// A symmetric matrix reduced to C = Q T Qᵀ (Householder), with all eigenvalues of T
@@ -287,9 +354,15 @@ impl Tridiagonal {
 
     /// Eigenvectors of C for the `count` largest eigenvalues (n × count).
     fn vectors(&self, count: usize, par: Par) -> Mat<f64> {
+        let v = tridiagonal_vectors(&self.d, &self.e, &self.theta[..count]);
+        self.back_transform(v, par)
+    }
+
+    /// Q V: eigenvectors of T (n × count) to those of C.
+    fn back_transform(&self, mut v: Mat<f64>, par: Par) -> Mat<f64> {
         use faer::linalg::householder;
         let n = self.d.len();
-        let mut v = tridiagonal_vectors(&self.d, &self.e, &self.theta[..count]);
+        let count = v.ncols();
         if n > 1 {
             let bs = self.h.nrows();
             let mut mem = MemBuffer::new(
@@ -460,4 +533,54 @@ fn tridiagonal_vectors(d: &[f64], e: &[f64], lam: &[f64]) -> Mat<f64> {
         }
     }
     v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A symmetric banded matrix with a graded spectrum, like a Lanczos T.
+    fn graded(n: usize) -> Mat<f64> {
+        Mat::from_fn(n, n, |i, j| {
+            let d = i.abs_diff(j);
+            match d {
+                0 => 1.0 / (1.0 + i as f64).powi(2),
+                1..=3 => {
+                    1e-3 * ((i.min(j) * 7 + i.max(j) * 13) % 11) as f64 / (1.0 + (i + j) as f64)
+                }
+                _ => 0.0,
+            }
+        })
+    }
+
+    /// The rows of a subset of pairs, back-transformed by the Householder sequence on
+    /// a few unit vectors, are those rows of the full eigenvectors; and the full
+    /// vectors are eigenvectors of C (faer's decomposition, an independent solver,
+    /// agrees on the eigenvalues).
+    #[test]
+    fn rows_of_a_subset_are_the_rows_of_the_full_vectors() {
+        let n = 150;
+        let c = graded(n);
+        let top = TopEigen::new(c.clone(), 40).unwrap();
+        let full = top.vectors(top.of_t(0..40), Par::Seq);
+        for c_ in 0..40 {
+            let (lam, v) = (top.values()[c_], full.col(c_));
+            let r = &c * v - v * lam;
+            assert!(r.norm_l2() < 1e-13, "pair {c_}: residual {:e}", r.norm_l2());
+        }
+        let reference = c.self_adjoint_eigenvalues(faer::Side::Lower).unwrap();
+        for (k, lam) in top.values().iter().enumerate() {
+            let want = reference[n - 1 - k];
+            assert!((lam - want).abs() < 1e-14, "{k}: {lam} vs {want}");
+        }
+        let rows = top.rows(120, 16, top.of_t(24..40).as_ref());
+        for l in 0..16 {
+            for c_ in 0..16 {
+                // an eigenvector's sign is fixed by its inverse-iteration start, the
+                // same in both
+                let (a, b) = (rows[(l, c_)], full[(120 + l, 24 + c_)]);
+                assert!((a - b).abs() < 1e-13, "row {l} pair {c_}: {a} vs {b}");
+            }
+        }
+    }
 }

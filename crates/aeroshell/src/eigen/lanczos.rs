@@ -12,7 +12,7 @@
 
 use super::ShiftInvert;
 use super::block::{add_prod, gram, mul, prod, solve_block, sym_eigen, sym_times};
-use super::dense::top_eigen;
+use super::dense::TopEigen;
 use crate::error::Result;
 use faer::sparse::SparseColMat;
 use faer::{Mat, MatMut, MatRef, Par};
@@ -75,11 +75,24 @@ impl Basis {
     fn dim(&self) -> usize {
         self.off.last().copied().unwrap_or(0) + self.q.last().map_or(0, |b| b.ncols())
     }
-    /// W −= Q (Qᵀ M W) over all blocks, twice; returns the accumulated coefficients.
-    fn reorthogonalise(&self, w: &mut Mat<f64>, par: Par) -> Mat<f64> {
+    /// W −= Q (Qᵀ M W), twice; returns the accumulated coefficients. `local_first`:
+    /// the first pass runs over the last two blocks only. A Lanczos step's W = S Q_j
+    /// lies mostly in span(Q_j, Q_(j−1)) (the block three-term recurrence: T's
+    /// diagonal and sub-diagonal blocks); after that local pass its components along
+    /// the older blocks are round-off, and one full pass removes them as well as the
+    /// second of two full passes does ("twice is enough": the large cancellation
+    /// happens in the first pass, wherever it runs). It halves the reorthogonalisation,
+    /// the largest part of a step on the shell strips (976 DOFs, basis of 300: 1.1 of
+    /// 1.5 ms). A fresh (random) block has components along every block and gets two
+    /// full passes.
+    fn reorthogonalise(&self, w: &mut Mat<f64>, par: Par, local_first: bool) -> Mat<f64> {
         let mut coef = Mat::<f64>::zeros(self.dim(), w.ncols());
-        for _ in 0..2 {
-            for ((q, mq), &o) in self.q.iter().zip(&self.mq).zip(&self.off) {
+        for pass in 0..2 {
+            let from = match (pass, local_first) {
+                (0, true) => self.q.len().saturating_sub(2),
+                _ => 0,
+            };
+            for ((q, mq), &o) in self.q.iter().zip(&self.mq).zip(&self.off).skip(from) {
                 let c = gram(mq.as_ref(), w.as_ref(), par);
                 add_prod(w.as_mut(), q.as_ref(), c.as_ref(), -1.0, par);
                 let mut dst = coef.as_mut().subrows_mut(o, q.ncols());
@@ -190,7 +203,12 @@ pub(crate) fn block_lanczos(
     basis.mq.push(mq0);
     let mut seed = 1;
     let need = need.min(nev);
-    let mut next_check = (nev + 2 * bsize.min(nev)).max(3 * need);
+    // The first check: 3 × need, but at most need + 12 blocks. A check costs an e × e
+    // eigensolve (2–3 steps' worth at e ≈ 300), so it waits until convergence is
+    // likely; measured on 976-DOF shell strips (b = 16) the top `need` pairs converge
+    // at need + 130…280 dimensions whatever need (60, 120, 240 fresh; 120 deflating
+    // 120), so 3 × need checked a fresh 240 at 720 where it had converged by 480.
+    let mut next_check = (nev + 2 * bsize.min(nev)).max((3 * need).min(need + 12 * bsize));
     let mut prev: Option<(usize, f64)> = None;
     let mut last_b: Mat<f64>;
     let mut last_off: usize;
@@ -205,7 +223,7 @@ pub(crate) fn block_lanczos(
         t.as_mut().submatrix_mut(0, 0, old, old).copy_from(&basis.t);
         basis.t = t;
         let mut w = op.solve(basis.mq[j].as_ref());
-        let coef = basis.reorthogonalise(&mut w, op.par);
+        let coef = basis.reorthogonalise(&mut w, op.par, true);
         op.deflate(w.as_mut());
         for c in 0..bj {
             for i in 0..e {
@@ -221,10 +239,11 @@ pub(crate) fn block_lanczos(
         let grow = (room - e).min(bsize);
         let check = e >= next_check || grow == 0 || qn.ncols() == 0;
         if check {
-            // The vectors of all `nev` pairs: when this check ends the iteration they
+            // The vectors of all `nev` pairs when this check ends the iteration: they
             // are the result (a second e × e eigensolve cost as much as the check).
-            let (conv, worst, s) = convergence(&basis.t, &last_b, last_off, need, nev, tol)?;
-            if conv >= need.min(e) || grow == 0 {
+            let last = grow == 0;
+            let (conv, worst, s) = convergence(&basis.t, &last_b, last_off, need, nev, tol, last)?;
+            if let Some(s) = s.filter(|_| conv >= need.min(e) || last) {
                 final_check = Some((conv, s));
                 break;
             }
@@ -257,8 +276,8 @@ pub(crate) fn block_lanczos(
                 off: vec![0],
                 t: Mat::zeros(0, 0),
             };
-            basis.reorthogonalise(&mut r, op.par);
-            tmp.reorthogonalise(&mut r, op.par);
+            basis.reorthogonalise(&mut r, op.par, false);
+            tmp.reorthogonalise(&mut r, op.par, false);
             let mr = op.m_times(r.as_ref());
             let (qr, mqr, _) = orthonormal_block(op, r, mr, 1e-6)?;
             let k = qn.ncols();
@@ -299,8 +318,8 @@ pub(crate) fn block_lanczos(
         None => {
             let e = basis.dim();
             let t = basis.t.as_ref().submatrix(0, 0, e, e).to_owned();
-            let (conv, _, s) = convergence(&t, &last_b, last_off, need, nev.min(e), tol)?;
-            (conv, s)
+            let (conv, _, s) = convergence(&t, &last_b, last_off, need, nev.min(e), tol, true)?;
+            (conv, s.expect("vectors were asked for"))
         }
     };
     let (vectors, m_vectors) = basis.combine(s.as_ref(), op.par);
@@ -312,11 +331,16 @@ pub(crate) fn block_lanczos(
 }
 
 /// How many of the `nev` largest Ritz values of T (the leading block of the basis)
-/// have converged, ‖B s_last‖ ≤ tol·θ, the largest ‖B s_last‖ / θ among them, and
-/// the eigenvectors of T for its `want` (≥ `nev`) largest eigenvalues, largest first.
-/// Only those vectors are computed (tridiagonalisation, inverse iteration); faer's
-/// full decomposition would take divide and conquer above 128, whose vectors lose
-/// digits on these graded spectra.
+/// have converged, ‖B s_last‖ ≤ tol·θ, the largest ‖B s_last‖ / θ among them, and —
+/// when they all have, or `vectors` asks for them — the eigenvectors of T for its
+/// `want` (≥ `nev`) largest eigenvalues, largest first. Only those vectors are
+/// computed (tridiagonalisation, inverse iteration); faer's full decomposition would
+/// take divide and conquer above 128, whose vectors lose digits on these graded
+/// spectra. Unless `vectors`, the lowest b of the `nev` pairs (the last to converge:
+/// the Krylov space reaches the largest θ first) are tried first, on their rows on the
+/// last block only; while one of them has not converged the check ends there, its
+/// count and worst residual those of the subset (at e ≈ 300–450 that skips the
+/// inverse iteration and back-transformation of 120–240 vectors, about half a check).
 fn convergence(
     t: &Mat<f64>,
     b: &Mat<f64>,
@@ -324,26 +348,49 @@ fn convergence(
     nev: usize,
     want: usize,
     tol: f64,
-) -> Result<(usize, f64, Mat<f64>)> {
+    vectors: bool,
+) -> Result<(usize, f64, Option<Mat<f64>>)> {
     let e = t.nrows();
     let ts = Mat::from_fn(e, e, |i, j| 0.5 * (t[(i, j)] + t[(j, i)]));
+    let nev = nev.min(e);
     let want = want.max(nev).min(e);
-    let (lam, u) = top_eigen(ts, want, Par::Seq)?;
+    let top = TopEigen::new(ts, want)?;
     let bj = b.ncols();
-    let rel: Vec<f64> = (0..nev.min(e))
-        .map(|c| {
-            let mut r2 = 0.0;
-            for r in 0..b.nrows() {
-                let mut s = 0.0;
-                for l in 0..bj {
-                    s += b[(r, l)] * u[(last_off + l, c)];
+    let lam = top.values();
+    // relative residuals of the pairs `first..` whose eigenvectors of T are `v`
+    let residuals = |first: usize, v: MatRef<'_, f64>| -> Vec<f64> {
+        let u = top.rows(last_off, bj, v);
+        (0..v.ncols())
+            .map(|c| {
+                let mut r2 = 0.0;
+                for r in 0..b.nrows() {
+                    let mut s = 0.0;
+                    for l in 0..bj {
+                        s += b[(r, l)] * u[(l, c)];
+                    }
+                    r2 += s * s;
                 }
-                r2 += s * s;
-            }
-            r2.sqrt() / lam[c].abs()
-        })
-        .collect();
-    let conv = rel.iter().filter(|&&r| r <= tol).count();
-    let worst = rel.iter().copied().fold(f64::MIN_POSITIVE, f64::max);
-    Ok((conv, worst, u))
+                r2.sqrt() / lam[first + c].abs()
+            })
+            .collect()
+    };
+    let summary = |rel: &[f64]| {
+        (
+            rel.iter().filter(|&&r| r <= tol).count(),
+            rel.iter().copied().fold(f64::MIN_POSITIVE, f64::max),
+        )
+    };
+    let low = nev.saturating_sub(bj);
+    if !vectors && low > 0 {
+        let rel = residuals(low, top.of_t(low..nev).as_ref());
+        let (conv, worst) = summary(&rel);
+        if conv < rel.len() {
+            return Ok((low + conv, worst, None));
+        }
+    }
+    let v = top.of_t(0..want);
+    let rel = residuals(0, v.as_ref().subcols(0, nev));
+    let (conv, worst) = summary(&rel);
+    let s = (vectors || conv >= nev).then(|| top.vectors(v, Par::Seq));
+    Ok((conv, worst, s))
 }
