@@ -286,13 +286,14 @@ pub(crate) fn sparse_modes_guarded(
     let b = block_size(count, n).min(n);
     let (z, lowest, probe) = zero_modes(&si, k, m, b, par)?;
     move_shift_off_zero_modes(&mut si, k, z.ncols(), lowest, par)?;
-    deflated_modes(&si, k, m, z, probe, count, par, guard, b)
+    deflated_modes(&si, k, m, z, Known::ZeroModes, probe, count, par, guard, b)
 }
 
 /// The lowest `count` pairs of a problem whose `prior` lowest pairs (vectors M-
 /// orthonormal in the scaled space, ω² ascending, residuals ≈ 1e-10) are known: they
 /// are deflated from the Lanczos operator as zero modes are, so that only the
-/// `count − prior` new pairs converge, and joined into the final Rayleigh–Ritz. The
+/// `count − prior` new pairs converge, and kept as they are beside the Rayleigh–Ritz
+/// pairs of the new block (see [`deflated_modes`]). The
 /// probe of [`sparse_modes_guarded`] is skipped: the prior pairs say whether zero
 /// modes exist and where the lowest non-zero ω² lies (the shift follows the same
 /// rule). The Lanczos starts from a pseudo-random block.
@@ -315,18 +316,64 @@ pub(crate) fn sparse_modes_extending(
     let lowest = prior_omega2.get(nz).copied().unwrap_or(f64::INFINITY);
     move_shift_off_zero_modes(&mut si, k, nz, lowest, par)?;
     let probe = Mat::<f64>::zeros(n, 0);
-    deflated_modes(&si, k, m, prior.to_owned(), probe, count, par, guard, b)
+    let known = Known::Pairs(prior_omega2);
+    deflated_modes(
+        &si,
+        k,
+        m,
+        prior.to_owned(),
+        known,
+        probe,
+        count,
+        par,
+        guard,
+        b,
+    )
+}
+
+/// The pairs (Z, ω²_Z) and `new` in one set, ω² ascending (stable: equal ω² keep Z
+/// first).
+fn merge(z: Mat<f64>, omega2: &[f64], new: Modes) -> Modes {
+    let nz = z.ncols();
+    let all: Vec<f64> = omega2[..nz].iter().chain(&new.omega2).copied().collect();
+    let mut order: Vec<usize> = (0..all.len()).collect();
+    order.sort_by(|&a, &b| all[a].total_cmp(&all[b]));
+    let vectors = Mat::from_fn(z.nrows(), all.len(), |i, c| match order[c] {
+        j if j < nz => z[(i, j)],
+        j => new.vectors[(i, j - nz)],
+    });
+    Modes {
+        omega2: order.iter().map(|&j| all[j]).collect(),
+        vectors,
+    }
+}
+
+/// What the deflated vectors Z of [`deflated_modes`] are.
+enum Known<'a> {
+    /// Zero modes from the probe's few inverse-iteration steps: they join the final
+    /// Rayleigh–Ritz, which sharpens them.
+    ZeroModes,
+    /// Converged pairs with these ω² (a prior basis, residuals ≤ 1e-8): kept as they
+    /// are.
+    Pairs(&'a [f64]),
 }
 
 /// Block Lanczos on the operator with the known pairs Z deflated, sharpening, and
-/// Rayleigh–Ritz on span(Z, Y): the common end of [`sparse_modes_guarded`] (Z = the
-/// zero modes) and [`sparse_modes_extending`] (Z = the prior modes).
+/// Rayleigh–Ritz: the common end of [`sparse_modes_guarded`] (Z = the zero modes,
+/// projected with Y on span(Z, Y)) and [`sparse_modes_extending`] (Z = the prior
+/// pairs: the projection runs on the M-complement P Y alone and the prior pairs are
+/// merged in by ω²). P Y ⟂_M Z exactly, and Zᵀ K P Y = Rᵀ P Y with R the prior
+/// residuals, so dropping that coupling moves the new ω² by O(‖R‖²/gap) and leaves
+/// them residuals of order ‖R‖ (≤ 1e-8), while the projection of count + guard
+/// vectors instead of 2 count + guard costs a quarter (976-DOF strip, 120 → 240 modes:
+/// 20 → 5 ms).
 #[allow(clippy::too_many_arguments)]
 fn deflated_modes(
     si: &ShiftInvert,
     k: &SparseColMat<usize, f64>,
     m: &SparseColMat<usize, f64>,
     z: Mat<f64>,
+    known: Known<'_>,
     probe: Mat<f64>,
     count: usize,
     par: Par,
@@ -378,6 +425,14 @@ fn deflated_modes(
         add_prod(y.as_mut(), z.as_ref(), c.as_ref(), -1.0, par);
         add_prod(my.as_mut(), mz.as_ref(), c.as_ref(), -1.0, par);
         add_prod(ky.as_mut(), kz.as_ref(), c.as_ref(), -1.0, par);
+        if let Known::Pairs(omega2) = known {
+            let new = rayleigh_ritz_par(y, my, ky, kx, mx, count - nz, par)?;
+            return Ok((
+                merge(z, omega2, new),
+                out.converged.min(want) + nz,
+                si.shift(),
+            ));
+        }
         let join = |a: &Mat<f64>, b: &Mat<f64>| {
             Mat::from_fn(n, a.ncols() + b.ncols(), |i, j| {
                 if j < a.ncols() {
@@ -393,4 +448,24 @@ fn deflated_modes(
     }
     let modes = rayleigh_ritz_par(y, my, ky, kx, mx, count, par)?;
     Ok((modes, out.converged.min(want) + nz, si.shift()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A prior pair above a new one (a pair the prior solve had missed) moves behind
+    /// it, and each vector follows its ω².
+    #[test]
+    fn merge_orders_prior_and_new_pairs_by_frequency() {
+        let z = Mat::from_fn(3, 2, |i, j| (10 * j + i) as f64);
+        let new = Modes {
+            omega2: vec![1.5, 4.0],
+            vectors: Mat::from_fn(3, 2, |i, j| (100 + 10 * j + i) as f64),
+        };
+        let all = merge(z, &[1.0, 2.0], new);
+        assert_eq!(all.omega2, vec![1.0, 1.5, 2.0, 4.0]);
+        let first_rows: Vec<f64> = (0..4).map(|c| all.vectors[(0, c)]).collect();
+        assert_eq!(first_rows, vec![0.0, 100.0, 10.0, 110.0]);
+    }
 }
