@@ -4,7 +4,7 @@
 use crate::aero::{AeroOperators, AeroWBlock, aero_element};
 use crate::assembly::{DofMap, Pattern};
 use crate::eigen::{EigenInfo, EigenOptions, Modes, modes};
-use crate::element::{NODE_DOFS, element_matrices};
+use crate::element::{NODE_DOFS, Rect, element_matrices};
 use crate::error::{Error, Result, positive};
 use crate::harmonic::{HarmonicTable, strip_candidates};
 use crate::laminate::Laminate;
@@ -367,10 +367,11 @@ impl Model {
         let pattern = Pattern::new(&mesh, &dofs);
         let c = laminate.abd().matrix();
         let i0 = laminate.areal_density();
-        let [k, m] = pattern.assemble_many(mesh.element_count(), |e| {
-            let em = element_matrices(surface.as_ref(), &mesh.element_rect(e), &c, i0, order);
+        let rows = RowShared::new(surface.as_ref(), &mesh, |rect| {
+            let em = element_matrices(surface.as_ref(), rect, &c, i0, order);
             [em.k.as_slice().to_vec(), em.m.as_slice().to_vec()]
         });
+        let [k, m] = pattern.assemble_many(mesh.element_count(), |e| rows.get(e));
         Ok(Self {
             geometry,
             surface,
@@ -444,13 +445,12 @@ impl Model {
     /// The parameter-free aerodynamic operators, assembled on first use.
     pub fn aero_operators(&self) -> &AeroOperators {
         self.aero.get_or_init(|| {
-            let [k1, k2, kc, c0] = self.pattern.assemble_many(self.mesh.element_count(), |e| {
-                aero_element(
-                    self.surface.as_ref(),
-                    &self.mesh.element_rect(e),
-                    self.order,
-                )
+            let rows = RowShared::new(self.surface.as_ref(), &self.mesh, |rect| {
+                aero_element(self.surface.as_ref(), rect, self.order)
             });
+            let [k1, k2, kc, c0] = self
+                .pattern
+                .assemble_many(self.mesh.element_count(), |e| rows.get(e));
             AeroOperators { k1, k2, kc, c0 }
         })
     }
@@ -559,4 +559,114 @@ pub fn available_memory() -> Option<u64> {
     let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
     let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
     Some(kb * 1024)
+}
+
+/// Element matrices of a mesh, computed once per axial row where they repeat along it.
+///
+/// An element's matrices depend on its rectangle only through the metric at its
+/// quadrature points and the rectangle's size; on a shell of revolution the metric does
+/// not depend on θ (α2), and the uniform mesh's elements of one axial row have one size,
+/// so they share their matrices (a 20 × 4 strip computes 20 sets, not 80; β_cr and ω²
+/// move by round-off). Elsewhere each element is computed when the assembly asks for it
+/// (the assembly holds a few hundred at a time, not the mesh's).
+struct RowShared<'a, const N: usize, F> {
+    mesh: &'a Mesh,
+    compute: F,
+    /// The rows' sets on a shell of revolution.
+    rows: Option<Vec<[Vec<f64>; N]>>,
+}
+
+impl<'a, const N: usize, F> RowShared<'a, N, F>
+where
+    F: Fn(&Rect) -> [Vec<f64>; N] + Sync,
+{
+    fn new(surface: &dyn Surface, mesh: &'a Mesh, compute: F) -> Self {
+        use rayon::prelude::*;
+        // element e = (i, j) is e = j·nx + i: the first nx are the rows' first elements
+        let rows = surface.is_revolution().then(|| {
+            (0..mesh.nx())
+                .into_par_iter()
+                .map(|i| compute(&mesh.element_rect(i)))
+                .collect()
+        });
+        Self {
+            mesh,
+            compute,
+            rows,
+        }
+    }
+
+    /// The matrices of element `e`.
+    fn get(&self, e: usize) -> [Vec<f64>; N] {
+        match &self.rows {
+            Some(rows) => rows[e % self.mesh.nx()].clone(),
+            None => (self.compute)(&self.mesh.element_rect(e)),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::laminate::Material;
+
+    /// Max |a − b| over the shared pattern, relative to max |a|.
+    fn rel_diff(a: &SparseColMat<usize, f64>, b: &[f64]) -> f64 {
+        let scale = a.val().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let d = a
+            .val()
+            .iter()
+            .zip(b)
+            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+        d / scale
+    }
+
+    /// On a cone strip (metric varying along the axis, not around it) the row-shared
+    /// K, M and aerodynamic operators equal an element-by-element assembly to round-off,
+    /// for a [±45] wall (no symmetry of the element in θ to lean on).
+    #[test]
+    fn row_shared_element_matrices_equal_per_element_assembly() {
+        let mat = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
+        let lam = Laminate::from_angles(mat, &[45.0, -45.0], 0.04).unwrap();
+        let model = Model::new(
+            Geometry::Cone {
+                length: 20.0,
+                radius: 10.0,
+                semi_vertex_deg: 20.0,
+            },
+            lam,
+            Boundary::all(EdgeCondition::SimplySupported),
+            ModelOptions {
+                n: Some(5),
+                circumferential: CircumferentialModel::CyclicStrip,
+                nx: Some(6),
+                ny: Some(5),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let (surface, mesh, order) = (model.surface(), &model.mesh, model.order);
+        let c = model.laminate.abd().matrix();
+        let i0 = model.laminate.areal_density();
+        let mut values = [
+            vec![0.0; model.pattern.nnz()],
+            vec![0.0; model.pattern.nnz()],
+        ];
+        let mut aero: [Vec<f64>; 4] = std::array::from_fn(|_| vec![0.0; model.pattern.nnz()]);
+        for e in 0..mesh.element_count() {
+            let rect = mesh.element_rect(e);
+            let em = element_matrices(surface, &rect, &c, i0, order);
+            model.pattern.scatter(e, em.k.as_slice(), &mut values[0]);
+            model.pattern.scatter(e, em.m.as_slice(), &mut values[1]);
+            for (v, a) in aero.iter_mut().zip(aero_element(surface, &rect, order)) {
+                model.pattern.scatter(e, &a, v);
+            }
+        }
+        assert!(rel_diff(model.stiffness(), &values[0]) < 1e-13);
+        assert!(rel_diff(model.mass(), &values[1]) < 1e-13);
+        let ops = model.aero_operators();
+        for (op, v) in [&ops.k1, &ops.k2, &ops.kc, &ops.c0].into_iter().zip(&aero) {
+            assert!(rel_diff(op, v) < 1e-13);
+        }
+    }
 }
