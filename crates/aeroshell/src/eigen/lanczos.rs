@@ -68,6 +68,7 @@ struct Basis {
     mq: Vec<Mat<f64>>,
     /// Offset of each block in T.
     off: Vec<usize>,
+    /// T = Qᵀ M S Q in its leading dim() × dim() block (zero beyond).
     t: Mat<f64>,
 }
 
@@ -177,11 +178,15 @@ pub(crate) fn block_lanczos(
     let n = start.nrows();
     let room = (n - op.z.ncols()).min(max_dim.max(nev));
     let bsize = start.ncols().min(room).max(1);
+    // T at its largest size at once (room + one block; the basis never grows past
+    // room): growing a copy step by step zeroed and copied Σ e² — 20 MB per 120-mode
+    // run on a 976-DOF strip, ≈ 4 % of the solve.
+    let cap = room + bsize;
     let mut basis = Basis {
         q: Vec::new(),
         mq: Vec::new(),
         off: Vec::new(),
-        t: Mat::zeros(0, 0),
+        t: Mat::zeros(cap, cap),
     };
     let mut x = start.subcols(0, bsize).to_owned();
     op.deflate(x.as_mut());
@@ -217,11 +222,6 @@ pub(crate) fn block_lanczos(
         let j = basis.q.len() - 1;
         let (s, bj) = (basis.off[j], basis.q[j].ncols());
         let e = s + bj;
-        // grow T to e × e
-        let mut t = Mat::<f64>::zeros(e, e);
-        let old = basis.t.nrows();
-        t.as_mut().submatrix_mut(0, 0, old, old).copy_from(&basis.t);
-        basis.t = t;
         let mut w = op.solve(basis.mq[j].as_ref());
         let coef = basis.reorthogonalise(&mut w, op.par, true);
         op.deflate(w.as_mut());
@@ -242,7 +242,8 @@ pub(crate) fn block_lanczos(
             // The vectors of all `nev` pairs when this check ends the iteration: they
             // are the result (a second e × e eigensolve cost as much as the check).
             let last = grow == 0;
-            let (conv, worst, s) = convergence(&basis.t, &last_b, last_off, need, nev, tol, last)?;
+            let t = basis.t.as_ref().submatrix(0, 0, e, e);
+            let (conv, worst, s) = convergence(t, &last_b, last_off, need, nev, tol, last)?;
             if let Some(s) = s.filter(|_| conv >= need.min(e) || last) {
                 final_check = Some((conv, s));
                 break;
@@ -299,16 +300,12 @@ pub(crate) fn block_lanczos(
             }
         }
         // coupling block T[e.., s..e] = B (T is symmetrised when used)
-        let bn = qn.ncols();
-        let mut t = Mat::<f64>::zeros(e + bn, e + bn);
-        t.as_mut().submatrix_mut(0, 0, e, e).copy_from(&basis.t);
         for r in 0..last_b.nrows() {
             for c in 0..bj {
                 // the upper block Bᵀ arrives as the next step's coefficients
-                t[(e + r, s + c)] = last_b[(r, c)];
+                basis.t[(e + r, s + c)] = last_b[(r, c)];
             }
         }
-        basis.t = t;
         basis.off.push(e);
         basis.q.push(qn);
         basis.mq.push(mqn);
@@ -317,8 +314,8 @@ pub(crate) fn block_lanczos(
         Some(done) => done,
         None => {
             let e = basis.dim();
-            let t = basis.t.as_ref().submatrix(0, 0, e, e).to_owned();
-            let (conv, _, s) = convergence(&t, &last_b, last_off, need, nev.min(e), tol, true)?;
+            let t = basis.t.as_ref().submatrix(0, 0, e, e);
+            let (conv, _, s) = convergence(t, &last_b, last_off, need, nev.min(e), tol, true)?;
             (conv, s.expect("vectors were asked for"))
         }
     };
@@ -342,7 +339,7 @@ pub(crate) fn block_lanczos(
 /// count and worst residual those of the subset (at e ≈ 300–450 that skips the
 /// inverse iteration and back-transformation of 120–240 vectors, about half a check).
 fn convergence(
-    t: &Mat<f64>,
+    t: MatRef<'_, f64>,
     b: &Mat<f64>,
     last_off: usize,
     nev: usize,
