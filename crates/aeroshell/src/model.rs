@@ -2,9 +2,9 @@
 //! `modes()` and `flutter()`.
 
 use crate::aero::{AeroOperators, AeroWBlock, aero_element};
-use crate::assembly::{DofMap, Pattern};
+use crate::assembly::{DofMap, Pattern, RowShared};
 use crate::eigen::{EigenInfo, EigenOptions, Modes, modes};
-use crate::element::{NODE_DOFS, Rect, element_matrices};
+use crate::element::{NODE_DOFS, element_matrices};
 use crate::error::{Error, Result, positive};
 use crate::harmonic::{HarmonicTable, strip_candidates};
 use crate::laminate::Laminate;
@@ -559,50 +559,6 @@ pub fn available_memory() -> Option<u64> {
     let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
     let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
     Some(kb * 1024)
-}
-
-/// Element matrices of a mesh, computed once per axial row where they repeat along it.
-///
-/// An element's matrices depend on its rectangle only through the metric at its
-/// quadrature points and the rectangle's size; on a shell of revolution the metric does
-/// not depend on θ (α2), and the uniform mesh's elements of one axial row have one size,
-/// so they share their matrices (a 20 × 4 strip computes 20 sets, not 80; β_cr and ω²
-/// move by round-off). Elsewhere each element is computed when the assembly asks for it
-/// (the assembly holds a few hundred at a time, not the mesh's).
-struct RowShared<'a, const N: usize, F> {
-    mesh: &'a Mesh,
-    compute: F,
-    /// The rows' sets on a shell of revolution.
-    rows: Option<Vec<[Vec<f64>; N]>>,
-}
-
-impl<'a, const N: usize, F> RowShared<'a, N, F>
-where
-    F: Fn(&Rect) -> [Vec<f64>; N] + Sync,
-{
-    fn new(surface: &dyn Surface, mesh: &'a Mesh, compute: F) -> Self {
-        use rayon::prelude::*;
-        // element e = (i, j) is e = j·nx + i: the first nx are the rows' first elements
-        let rows = surface.is_revolution().then(|| {
-            (0..mesh.nx())
-                .into_par_iter()
-                .map(|i| compute(&mesh.element_rect(i)))
-                .collect()
-        });
-        Self {
-            mesh,
-            compute,
-            rows,
-        }
-    }
-
-    /// The matrices of element `e`.
-    fn get(&self, e: usize) -> [Vec<f64>; N] {
-        match &self.rows {
-            Some(rows) => rows[e % self.mesh.nx()].clone(),
-            None => (self.compute)(&self.mesh.element_rect(e)),
-        }
-    }
 }
 
 #[cfg(test)]

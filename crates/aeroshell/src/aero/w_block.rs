@@ -10,7 +10,7 @@
 //! those of the full-pattern operators.
 
 use super::piston::aero_blocks;
-use crate::assembly::{DofMap, spmm_t_into};
+use crate::assembly::{DofMap, RowShared, spmm_t_into};
 use crate::element::FIELD_W;
 use crate::mesh::Mesh;
 use crate::surface::Surface;
@@ -79,12 +79,13 @@ impl AeroWBlock {
             col_ptr[g + 1] = row_idx.len();
         }
         let mut values: [Vec<f64>; 4] = std::array::from_fn(|_| vec![0.0; row_idx.len()]);
+        let elements = RowShared::new(surface, mesh, |rect| aero_blocks(surface, rect, order));
         const CHUNK: usize = 256;
         for start in (0..ne).step_by(CHUNK) {
             let end = (start + CHUNK).min(ne);
             let blocks: Vec<_> = (start..end)
                 .into_par_iter()
-                .map(|e| aero_blocks(surface, &mesh.element_rect(e), order))
+                .map(|e| elements.get(e))
                 .collect();
             for (e, b) in (start..end).zip(blocks) {
                 let nodes = mesh.element_nodes(e);

@@ -3,7 +3,9 @@
 mod dof_map;
 mod pattern;
 mod product;
+mod rows;
 
 pub use dof_map::DofMap;
 pub use pattern::Pattern;
 pub use product::{spmm, spmm_into, spmm_t_into, spmm_t_pair_into};
+pub(crate) use rows::RowShared;
