@@ -1,7 +1,9 @@
 //! Lowest 20 natural modes of clamped [(0/90)2]s plates, `eigen::modes` on the dense
 //! path (shift-invert reduction, tridiagonalisation, inverse iteration; only up to ~1500
 //! DOFs) and the sparse path (shift-invert block Lanczos over a sparse Cholesky),
-//! sequential (`Par::Seq`, the default); and 120 modes of the 6 × 6 plate on both paths.
+//! sequential (`Par::Seq`, the default); 120 modes of the 6 × 6 plate on both paths; and
+//! the basis ladder of an angle-ply shell strip (seed Fig. 9), the sweeps' largest cost:
+//! 120 modes fresh, 240 fresh, and 120 → 240 by extension.
 
 #[path = "common/mod.rs"]
 mod common;
@@ -74,5 +76,51 @@ fn many(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group! { name = benches; config = common::short(3); targets = bench, many }
+/// The strip of a seed Fig. 9 point: graphite–epoxy [(±30)2]s cylinder (L = 40, R = 20,
+/// h = 0.04), n = 14, the default 20 × 4 symmetric strip (976 DOFs; an angle-ply wall,
+/// so the half-wave strip, not the quarter wave). Its flutter bases are 120 modes and,
+/// for ≈ 60 % of the Fig. 8–9 points, 240 by extending the 120.
+fn strip(c: &mut Criterion) {
+    use aeroshell::laminate::{Laminate, Material};
+    use aeroshell::mesh::{Boundary, EdgeCondition};
+    use aeroshell::{CircumferentialModel, Geometry, Model, ModelOptions};
+    let mut g = c.benchmark_group("strip");
+    g.sample_size(10)
+        .sampling_mode(SamplingMode::Flat)
+        .measurement_time(Duration::from_secs(3));
+    let ge = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).expect("material");
+    let angles = [30.0, -30.0, 30.0, -30.0, -30.0, 30.0, -30.0, 30.0];
+    let model = Model::new(
+        Geometry::Cylinder {
+            length: 40.0,
+            radius: 20.0,
+        },
+        Laminate::from_angles(ge, &angles, 0.04).expect("laminate"),
+        Boundary::all(EdgeCondition::SimplySupported),
+        ModelOptions {
+            n: Some(14),
+            circumferential: CircumferentialModel::SymmetricStrip,
+            ..Default::default()
+        },
+    )
+    .expect("strip");
+    let label = format!("fig9_n14/{}dof", model.dofs());
+    let opts = EigenOptions::default();
+    for count in [120, 240] {
+        g.bench_function(BenchmarkId::new(format!("fresh{count}"), &label), |b| {
+            b.iter(|| model.modes(black_box(count), &opts).expect("modes"))
+        });
+    }
+    let (prior, _) = model.modes(120, &opts).expect("modes");
+    g.bench_function(BenchmarkId::new("extend120to240", &label), |b| {
+        b.iter(|| {
+            model
+                .modes_extending(black_box(240), &opts, &prior)
+                .expect("modes")
+        })
+    });
+    g.finish();
+}
+
+criterion_group! { name = benches; config = common::short(3); targets = bench, many, strip }
 criterion_main!(benches);
