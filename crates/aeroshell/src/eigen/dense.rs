@@ -230,7 +230,7 @@ fn projected(
 
 /// The `count` largest eigenpairs (θ descending, vectors n × count) of the symmetric
 /// matrix `c` (lower triangle read): see [`Tridiagonal`].
-pub(crate) fn top_eigen(c: Mat<f64>, count: usize, par: Par) -> Result<(Vec<f64>, Mat<f64>)> {
+fn top_eigen(c: Mat<f64>, count: usize, par: Par) -> Result<(Vec<f64>, Mat<f64>)> {
     let t = TopEigen::new(c, count)?;
     let v = t.of_t(0..t.count);
     Ok((t.values().to_vec(), t.vectors(v, par)))
