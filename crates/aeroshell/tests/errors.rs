@@ -867,3 +867,28 @@ fn flow_at_an_angle_on_a_symmetric_strip_is_refused() {
     .unwrap();
     assert!(cyc.flutter(&flow(30.0), &opts).is_ok());
 }
+
+/// A flow angle beyond a turn is refused (a typo, or radians scaled up); ±360 and angles
+/// within are accepted.
+#[test]
+fn flow_angle_beyond_a_turn_is_refused() {
+    let flow = |psi: f64| Flow {
+        flow_angle_deg: psi,
+        ..Default::default()
+    };
+    invalid(
+        flow(1000.0).validate(),
+        "aero.flow_angle_deg",
+        "1000",
+        "in [-360, 360] degrees",
+    );
+    invalid(
+        flow(-361.0).validate(),
+        "aero.flow_angle_deg",
+        "-361",
+        "in [-360, 360] degrees",
+    );
+    for psi in [-360.0, -90.0, 0.0, 45.0, 360.0] {
+        assert!(flow(psi).validate().is_ok(), "{psi}");
+    }
+}

@@ -62,7 +62,13 @@ impl AeroSpec {
 
     /// Checks values and the keys each option needs.
     pub fn validate(&self) -> Result<(), CaseError> {
-        finite("aero.flow_angle_deg", self.flow_angle_deg)?;
+        if finite("aero.flow_angle_deg", self.flow_angle_deg)?.abs() > 360.0 {
+            return Err(invalid(
+                "aero.flow_angle_deg",
+                self.flow_angle_deg,
+                "in [-360, 360] degrees",
+            ));
+        }
         if let Some(m) = self.mach
             && finite("aero.mach", m)? <= 1.0
         {
@@ -179,6 +185,19 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(err(&a), "aero.flow_angle_deg must be finite, got NaN");
+        let a = AeroSpec {
+            flow_angle_deg: 1000.0,
+            ..Default::default()
+        };
+        assert_eq!(
+            err(&a),
+            "aero.flow_angle_deg must be in [-360, 360] degrees, got 1000"
+        );
+        let a = AeroSpec {
+            flow_angle_deg: -360.0,
+            ..Default::default()
+        };
+        assert!(a.validate().is_ok());
         let a = AeroSpec {
             beta_max: Some(-1.0),
             ..Default::default()

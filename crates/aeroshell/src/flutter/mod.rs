@@ -69,7 +69,16 @@ pub struct Flow {
 impl Flow {
     /// Checks the flow parameters.
     pub fn validate(&self) -> Result<()> {
-        crate::error::finite("aero.flow_angle_deg", self.flow_angle_deg)?;
+        let psi = crate::error::finite("aero.flow_angle_deg", self.flow_angle_deg)?;
+        // An angle beyond a turn is a typo (or radians · 10^k); far beyond, cos ψ and
+        // sin ψ of it carry no digits.
+        if psi.abs() > 360.0 {
+            return Err(Error::invalid(
+                "aero.flow_angle_deg",
+                psi,
+                "in [-360, 360] degrees",
+            ));
+        }
         if let Some(m) = self.curvature_mach
             && !(m.is_finite() && m > 1.0)
         {
