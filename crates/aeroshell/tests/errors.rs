@@ -868,10 +868,10 @@ fn flow_at_an_angle_on_a_symmetric_strip_is_refused() {
     assert!(cyc.flutter(&flow(30.0), &opts).is_ok());
 }
 
-/// A flow angle beyond a turn is refused (a typo, or radians scaled up); ±360 and angles
-/// within are accepted.
+/// A flow angle beyond two turns is refused (a typo; 1e300 was accepted); ±720 and
+/// angles within are accepted.
 #[test]
-fn flow_angle_beyond_a_turn_is_refused() {
+fn flow_angle_beyond_two_turns_is_refused() {
     let flow = |psi: f64| Flow {
         flow_angle_deg: psi,
         ..Default::default()
@@ -880,15 +880,15 @@ fn flow_angle_beyond_a_turn_is_refused() {
         flow(1000.0).validate(),
         "aero.flow_angle_deg",
         "1000",
-        "in [-360, 360] degrees",
+        "in [-720, 720] degrees",
     );
     invalid(
-        flow(-361.0).validate(),
+        flow(-721.0).validate(),
         "aero.flow_angle_deg",
-        "-361",
-        "in [-360, 360] degrees",
+        "-721",
+        "in [-720, 720] degrees",
     );
-    for psi in [-360.0, -90.0, 0.0, 45.0, 360.0] {
+    for psi in [-720.0, -90.0, 0.0, 45.0, 365.6, 720.0] {
         assert!(flow(psi).validate().is_ok(), "{psi}");
     }
 }

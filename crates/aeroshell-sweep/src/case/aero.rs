@@ -62,11 +62,11 @@ impl AeroSpec {
 
     /// Checks values and the keys each option needs.
     pub fn validate(&self) -> Result<(), CaseError> {
-        if finite("aero.flow_angle_deg", self.flow_angle_deg)?.abs() > 360.0 {
+        if finite("aero.flow_angle_deg", self.flow_angle_deg)?.abs() > 720.0 {
             return Err(invalid(
                 "aero.flow_angle_deg",
                 self.flow_angle_deg,
-                "in [-360, 360] degrees",
+                "in [-720, 720] degrees",
             ));
         }
         if let Some(m) = self.mach
@@ -191,10 +191,10 @@ mod tests {
         };
         assert_eq!(
             err(&a),
-            "aero.flow_angle_deg must be in [-360, 360] degrees, got 1000"
+            "aero.flow_angle_deg must be in [-720, 720] degrees, got 1000"
         );
         let a = AeroSpec {
-            flow_angle_deg: -360.0,
+            flow_angle_deg: -720.0,
             ..Default::default()
         };
         assert!(a.validate().is_ok());

@@ -70,13 +70,14 @@ impl Flow {
     /// Checks the flow parameters.
     pub fn validate(&self) -> Result<()> {
         let psi = crate::error::finite("aero.flow_angle_deg", self.flow_angle_deg)?;
-        // An angle beyond a turn is a typo (or radians · 10^k); far beyond, cos ψ and
-        // sin ψ of it carry no digits.
-        if psi.abs() > 360.0 {
+        // Two turns either way leave room for offset arithmetic (ψ + 90°, ψ − 360°);
+        // beyond is a typo, and far beyond cos ψ and sin ψ carry no digits (1e300 was
+        // accepted).
+        if psi.abs() > 720.0 {
             return Err(Error::invalid(
                 "aero.flow_angle_deg",
                 psi,
-                "in [-360, 360] degrees",
+                "in [-720, 720] degrees",
             ));
         }
         if let Some(m) = self.curvature_mach
