@@ -21,7 +21,7 @@ use faer::linalg::matmul::matmul;
 use faer::linalg::triangular_solve::{
     solve_lower_triangular_in_place, solve_upper_triangular_in_place,
 };
-use faer::{Accum, Conj, Mat, MatRef, Par};
+use faer::{Accum, Conj, Mat, MatMut, MatRef, Par};
 
 /// The lowest `count` pairs of dense symmetric K, M with K − σM positive definite.
 /// The caller scales K and M (Jacobi) first. With zero modes present σ may be moved
@@ -270,30 +270,11 @@ impl TopEigen {
     /// are `v`: Eᵀ Q V with E those unit vectors, Qᵀ E by the Householder sequence on
     /// `rows` columns.
     pub(crate) fn rows(&self, first: usize, rows: usize, v: MatRef<'_, f64>) -> Mat<f64> {
-        use faer::linalg::householder;
-        let n = self.t.d.len();
-        let mut x = Mat::<f64>::zeros(n, rows);
+        let mut x = Mat::<f64>::zeros(self.t.d.len(), rows);
         for l in 0..rows {
             x[(first + l, l)] = 1.0;
         }
-        if n > 1 {
-            let bs = self.t.h.nrows();
-            let mut mem = MemBuffer::new(
-                householder::apply_block_householder_sequence_transpose_on_the_left_in_place_scratch::<f64>(
-                    n - 1,
-                    bs,
-                    rows,
-                ),
-            );
-            householder::apply_block_householder_sequence_transpose_on_the_left_in_place_with_conj(
-                self.t.c.as_ref().submatrix(1, 0, n - 1, n - 1),
-                self.t.h.as_ref(),
-                Conj::No,
-                x.as_mut().subrows_mut(1, n - 1),
-                Par::Seq,
-                MemStack::new(&mut mem),
-            );
-        }
+        self.t.apply_q(x.as_mut(), true, Par::Seq);
         x.transpose() * v
     }
 
@@ -360,28 +341,55 @@ impl Tridiagonal {
 
     /// Q V: eigenvectors of T (n × count) to those of C.
     fn back_transform(&self, mut v: Mat<f64>, par: Par) -> Mat<f64> {
-        use faer::linalg::householder;
+        self.apply_q(v.as_mut(), false, par);
+        v
+    }
+
+    /// X ← Q X, or Qᵀ X with `transpose` (Q = the Householder sequence of the reduction,
+    /// acting on rows 1.. of X).
+    fn apply_q(&self, x: MatMut<'_, f64>, transpose: bool, par: Par) {
+        use faer::linalg::householder as hh;
         let n = self.d.len();
-        let count = v.ncols();
-        if n > 1 {
-            let bs = self.h.nrows();
-            let mut mem = MemBuffer::new(
-                householder::apply_block_householder_sequence_on_the_left_in_place_scratch::<f64>(
-                    n - 1,
-                    bs,
-                    count,
-                ),
-            );
-            householder::apply_block_householder_sequence_on_the_left_in_place_with_conj(
-                self.c.as_ref().submatrix(1, 0, n - 1, n - 1),
-                self.h.as_ref(),
+        if n < 2 {
+            return;
+        }
+        let (bs, cols) = (self.h.nrows(), x.ncols());
+        let basis = self.c.as_ref().submatrix(1, 0, n - 1, n - 1);
+        let x = x.subrows_mut(1, n - 1);
+        let mut mem = MemBuffer::new(if transpose {
+            hh::apply_block_householder_sequence_transpose_on_the_left_in_place_scratch::<f64>(
+                n - 1,
+                bs,
+                cols,
+            )
+        } else {
+            hh::apply_block_householder_sequence_on_the_left_in_place_scratch::<f64>(
+                n - 1,
+                bs,
+                cols,
+            )
+        });
+        let stack = MemStack::new(&mut mem);
+        let h = self.h.as_ref();
+        if transpose {
+            hh::apply_block_householder_sequence_transpose_on_the_left_in_place_with_conj(
+                basis,
+                h,
                 Conj::No,
-                v.as_mut().subrows_mut(1, n - 1),
+                x,
                 par,
-                MemStack::new(&mut mem),
+                stack,
+            );
+        } else {
+            hh::apply_block_householder_sequence_on_the_left_in_place_with_conj(
+                basis,
+                h,
+                Conj::No,
+                x,
+                par,
+                stack,
             );
         }
-        v
     }
 }
 
