@@ -294,28 +294,10 @@ fn dense_path_is_deterministic_across_threads() {
 /// its n-independent zero mode; a mirror-symmetric wall would get the quarter wave)
 /// with `n` waves.
 fn cylinder_strip(n: usize) -> Model {
-    use aeroshell::mesh::Boundary;
-    use aeroshell::{CircumferentialModel, Geometry, ModelOptions};
-    Model::new(
-        Geometry::Cylinder {
-            length: 40.0,
-            radius: 20.0,
-        },
-        Laminate::from_layup(
-            aeroshell::laminate::Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap(),
-            "[0/±45/90]s",
-            0.04,
-            &[],
-        )
-        .unwrap(),
-        Boundary::all(EdgeCondition::SimplySupported),
-        ModelOptions {
-            n: Some(n),
-            circumferential: CircumferentialModel::SymmetricStrip,
-            ..Default::default()
-        },
+    seed_strip(
+        Laminate::from_layup(graphite_epoxy(), "[0/±45/90]s", 0.04, &[]).unwrap(),
+        n,
     )
-    .unwrap()
 }
 
 /// `prior` → `count` modes extended against a fresh solve of `count`: ω² to 1e-9

@@ -264,29 +264,15 @@ fn modal_boundary_matches_full_order() {
 #[test]
 fn search_stops_at_the_first_strong_onset_unless_extended() {
     use aeroshell::flutter::FlutterBases;
-    use aeroshell::laminate::Material;
-    use aeroshell::mesh::Boundary;
-    use aeroshell::{CircumferentialModel, Geometry, Model, ModelOptions};
     let plate = square_plate(
         Laminate::from_layup(boron_epoxy(), "[(0/90)2]s", 0.1, &[]).unwrap(),
         EdgeCondition::Clamped,
         5,
     );
-    let ge = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
-    let cylinder = Model::new(
-        Geometry::Cylinder {
-            length: 40.0,
-            radius: 20.0,
-        },
-        Laminate::from_layup(ge, "[0/0/0/90]s", 0.04, &[]).unwrap(),
-        Boundary::all(EdgeCondition::SimplySupported),
-        ModelOptions {
-            n: Some(18),
-            circumferential: CircumferentialModel::SymmetricStrip,
-            ..Default::default()
-        },
-    )
-    .unwrap();
+    let cylinder = seed_strip(
+        Laminate::from_layup(graphite_epoxy(), "[0/0/0/90]s", 0.04, &[]).unwrap(),
+        18,
+    );
     let opts = FlutterOptions::default();
     for (name, model, weak_first) in [("plate", &plate, false), ("cylinder", &cylinder, true)] {
         let bases = FlutterBases::new(model, &opts).unwrap();
@@ -498,24 +484,9 @@ fn wide_orthotropic_plates_converge_against_navier() {
 #[test]
 fn strips_do_not_extend_the_mode_count_loop() {
     use aeroshell::flutter::FlutterBases;
-    use aeroshell::mesh::Boundary;
-    use aeroshell::{CircumferentialModel, Geometry, Model, ModelOptions};
     let opts = FlutterOptions::default();
     assert!(opts.extended_max_modes > opts.max_modes);
-    let strip = Model::new(
-        Geometry::Cylinder {
-            length: 40.0,
-            radius: 20.0,
-        },
-        Laminate::single(alu(), 0.04).unwrap(),
-        Boundary::all(EdgeCondition::SimplySupported),
-        ModelOptions {
-            n: Some(12),
-            circumferential: CircumferentialModel::SymmetricStrip,
-            ..Default::default()
-        },
-    )
-    .unwrap();
+    let strip = seed_strip(Laminate::single(alu(), 0.04).unwrap(), 12);
     let b = FlutterBases::new(&strip, &opts).unwrap();
     assert_eq!(b.options().extended_max_modes, opts.max_modes);
     let plate = square_plate(
@@ -826,8 +797,6 @@ fn march_agrees_with_a_uniform_scan() {
     use aeroshell::eigen::EigenOptions;
     use aeroshell::flutter::{CoalescenceSearch, ModalBasis, Stop, coalescences};
     use aeroshell::laminate::Material;
-    use aeroshell::mesh::Boundary;
-    use aeroshell::{CircumferentialModel, Geometry, Model, ModelOptions};
     use faer::Mat;
     let unidirectional = Material::new(5.0e6, 1.0e6, 0.35e6, 0.3, 0.15e-3).unwrap();
     let plate = |angle: f64| {
@@ -837,21 +806,10 @@ fn march_agrees_with_a_uniform_scan() {
             8,
         )
     };
-    let graphite = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
-    let strip = Model::new(
-        Geometry::Cylinder {
-            length: 40.0,
-            radius: 20.0,
-        },
-        Laminate::from_layup(graphite, "[(±θ)2]s", 0.04, &[("θ", 40.0)]).unwrap(),
-        Boundary::all(EdgeCondition::SimplySupported),
-        ModelOptions {
-            n: Some(7),
-            circumferential: CircumferentialModel::SymmetricStrip,
-            ..Default::default()
-        },
-    )
-    .unwrap();
+    let strip = seed_strip(
+        Laminate::from_layup(graphite_epoxy(), "[(±θ)2]s", 0.04, &[("θ", 40.0)]).unwrap(),
+        7,
+    );
     for (name, model, computed, count) in [
         ("clamped [0]", plate(0.0), 60, 60),
         ("clamped [45]", plate(45.0), 60, 60),

@@ -185,13 +185,12 @@ fn cyclic_and_symmetric_strips_agree() {
 /// discretisation error in frequency is ≈ 1e-4; the coalescence magnifies it).
 #[test]
 fn clamped_and_laminated_cylinder_flutter_matches_ritz() {
-    use aeroshell::laminate::Material;
     let (g, steel_lam, steel_wall, ss_geom) = steel_cylinder();
     let clamped_geom = ShellGeom {
         clamped: true,
         ..ss_geom
     };
-    let ge = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
+    let ge = graphite_epoxy();
     let angles = [0.0, 90.0, 90.0, 0.0];
     let ge_lam = Laminate::from_angles(ge, &angles, 0.04).unwrap();
     let ge_wall = Wall::from_plies(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3, &angles, 0.04);
@@ -253,8 +252,7 @@ const AP_MODES: usize = 6;
 /// ρ = 0.148e-3; L = 40, R = 20, h = 0.04, simply supported) with a [0/±45/90]s wall
 /// (D16, D26 ≠ 0: helical modes), nx = 10, n = AP_N.
 fn angle_ply_cylinder(circumferential: CircumferentialModel, ny: Option<usize>) -> Model {
-    use aeroshell::laminate::Material;
-    let ge = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
+    let ge = graphite_epoxy();
     Model::new(
         Geometry::Cylinder {
             length: 40.0,
@@ -502,8 +500,7 @@ fn fixed_mode_count_on_a_strip_keeps_that_many_n_wave_modes() {
 /// in them), on about 60 % of the half-wave strip's DOFs.
 #[test]
 fn quarter_wave_strip_of_a_mirror_symmetric_wall_equals_the_cyclic_strip() {
-    use aeroshell::laminate::Material;
-    let ge = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
+    let ge = graphite_epoxy();
     let lam = Laminate::from_layup(ge, "[0/90]s", 0.04, &[]).unwrap();
     assert!(lam.abd().is_reflection_symmetric());
     let g = Geometry::Cylinder {

@@ -2,7 +2,7 @@
 
 use aeroshell::laminate::{Laminate, Material};
 use aeroshell::mesh::{Boundary, EdgeCondition};
-use aeroshell::{Geometry, Model, ModelOptions};
+use aeroshell::{CircumferentialModel, Geometry, Model, ModelOptions};
 
 /// Steel-like isotropic material of the seed's cylinder.
 pub fn steel() -> Material {
@@ -17,6 +17,11 @@ pub fn cone_alloy() -> Material {
 /// The seed's boron–epoxy (Table 2).
 pub fn boron_epoxy() -> Material {
     Material::new(31.0e6, 2.7e6, 0.75e6, 0.28, 0.192e-3).unwrap()
+}
+
+/// The seed's graphite–epoxy of the shell examples (Figs. 7–12).
+pub fn graphite_epoxy() -> Material {
+    Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap()
 }
 
 /// Isotropic plate material (E = 1e7, ν = 0.3, ρ = 2.5e-4).
@@ -41,6 +46,25 @@ pub fn square_plate(lam: Laminate, edge: EdgeCondition, nx: usize) -> Model {
         ModelOptions {
             nx: Some(nx),
             ny: Some(nx),
+            ..Default::default()
+        },
+    )
+    .unwrap()
+}
+
+/// The seed's cylinder (L = 40, R = 20), simply supported, as the default symmetric
+/// strip of `n` waves with wall `lam`.
+pub fn seed_strip(lam: Laminate, n: usize) -> Model {
+    Model::new(
+        Geometry::Cylinder {
+            length: 40.0,
+            radius: 20.0,
+        },
+        lam,
+        Boundary::all(EdgeCondition::SimplySupported),
+        ModelOptions {
+            n: Some(n),
+            circumferential: CircumferentialModel::SymmetricStrip,
             ..Default::default()
         },
     )
