@@ -137,7 +137,8 @@ impl PointRecord {
 
     /// The record of a solved point.
     pub fn solved(setup: &PointSetup, s: &Scales, r: &FlutterResult, dofs: usize) -> Self {
-        let first = r.coalescences.first();
+        // β_cr's pair: negligible crossings (below `min_strength`) may open before it.
+        let first = r.critical();
         let mut out = Self::failed(setup, "ok".into(), Some(r.frequencies.clone()));
         out.beta_cr = r.beta_cr;
         out.omega_cr_rad_s = r.omega_cr;

@@ -126,3 +126,45 @@ fn curve_plots_add_the_first_strong_coalescence_where_it_differs() {
     let svg = std::fs::read_to_string(dir.join("beta_star_cr.svg")).unwrap();
     assert!(!svg.contains("first strong coalescence"));
 }
+
+/// A negligible crossing (strength < `min_strength`) that opens before β_cr is listed
+/// in `coalescences` but does not name the pair: `coalescing_modes` is β_cr's own
+/// (a T300 [45/−45]s square plate on 12 × 12: modes 6–7 cross negligibly at β* ≈ 34,
+/// β_cr is modes 1–2 at β* ≈ 223).
+#[test]
+fn coalescing_modes_are_those_of_beta_cr_not_of_an_earlier_negligible_crossing() {
+    let src = r#"
+title = "T300 [45/-45]s square plate"
+[materials.t300]
+e1 = 181.0e9
+e2 = 10.3e9
+g12 = 7.17e9
+nu12 = 0.28
+rho = 1600.0
+[laminate]
+material = "t300"
+layup = "[45/-45]s"
+thickness = 0.002
+[geometry]
+kind = "plate"
+length = 0.3
+width = 0.3
+[boundary]
+edges = "simply_supported"
+[mesh]
+nx = 12
+ny = 12
+[aero]
+"#;
+    let out = run_case(&Case::from_toml_str(src).unwrap(), &RunOptions::default()).unwrap();
+    let p = &out.points[0];
+    let all = p.coalescences.as_ref().unwrap();
+    let beta = p.beta_cr.unwrap();
+    let first = &all[0];
+    assert!(first.beta_onset < beta && first.strength < 1e-4, "{all:?}");
+    let critical = all.iter().find(|c| c.beta_onset == beta).unwrap();
+    assert_ne!(first.modes, critical.modes);
+    assert_eq!(p.coalescing_modes, Some(critical.modes), "{all:?}");
+    assert_eq!(p.strength, Some(critical.strength));
+    assert_eq!(p.coalescing_modes, Some([1, 2]));
+}

@@ -69,6 +69,8 @@ pub(crate) fn groups(ka: MatRef<'_, f64>) -> Vec<Vec<usize>> {
 #[derive(Debug, Clone)]
 pub(crate) struct BlockSolver {
     groups: Vec<Vec<usize>>,
+    /// The block of each branch.
+    block_of: Vec<usize>,
     /// One buffer per block for its n × n matrix.
     mats: Vec<Mat<f64>>,
     work: NonsymmetricWork,
@@ -79,12 +81,19 @@ impl BlockSolver {
     /// The solver for the coupling pattern of `ka`.
     pub(crate) fn new(ka: MatRef<'_, f64>) -> Self {
         let groups = groups(ka);
+        let mut block_of = vec![0; ka.nrows()];
+        for (k, g) in groups.iter().enumerate() {
+            for &i in g {
+                block_of[i] = k;
+            }
+        }
         let mats = groups
             .iter()
             .map(|g| Mat::zeros(g.len(), g.len()))
             .collect();
         Self {
             groups,
+            block_of,
             mats,
             work: NonsymmetricWork::new(),
             part: Vec::new(),
@@ -102,6 +111,41 @@ impl BlockSolver {
         &self.groups
     }
 
+    /// The block that holds branch `i`.
+    pub(crate) fn block_of(&self, i: usize) -> usize {
+        self.block_of[i]
+    }
+
+    /// The eigenvalues of block `k` alone (as many as its branches, in no branch order).
+    pub(crate) fn block_eigenvalues(
+        &mut self,
+        k: usize,
+        omega2: &[f64],
+        ka: MatRef<'_, f64>,
+        beta: f64,
+    ) -> Result<Vec<c64>> {
+        self.solve_block(k, omega2, ka, beta)?;
+        Ok(self.part.clone())
+    }
+
+    /// Block `k`'s eigenvalues into `self.part`.
+    fn solve_block(
+        &mut self,
+        k: usize,
+        omega2: &[f64],
+        ka: MatRef<'_, f64>,
+        beta: f64,
+    ) -> Result<()> {
+        let (g, a) = (&self.groups[k], &mut self.mats[k]);
+        for (jj, &j) in g.iter().enumerate() {
+            for (ii, &i) in g.iter().enumerate() {
+                a[(ii, jj)] = beta * ka[(i, j)];
+            }
+            a[(jj, jj)] += omega2[j];
+        }
+        eigenvalues_into(a.as_ref(), &mut self.work, &mut self.part)
+    }
+
     /// The eigenvalues ω² of Ω² + β K̄a (n of them, a complex pair as two adjacent
     /// conjugates), block after block; the order is not that of the branches.
     pub(crate) fn eigenvalues(
@@ -111,14 +155,8 @@ impl BlockSolver {
         beta: f64,
     ) -> Result<Vec<c64>> {
         let mut lam = Vec::with_capacity(omega2.len());
-        for (g, a) in self.groups.iter().zip(&mut self.mats) {
-            for (jj, &j) in g.iter().enumerate() {
-                for (ii, &i) in g.iter().enumerate() {
-                    a[(ii, jj)] = beta * ka[(i, j)];
-                }
-                a[(jj, jj)] += omega2[j];
-            }
-            eigenvalues_into(a.as_ref(), &mut self.work, &mut self.part)?;
+        for k in 0..self.groups.len() {
+            self.solve_block(k, omega2, ka, beta)?;
             lam.extend_from_slice(&self.part);
         }
         Ok(lam)

@@ -199,11 +199,13 @@ struct Event {
 }
 
 /// Where an event was refined to: the first β of the new state and the eigenvalues
-/// there (tracked).
+/// there (tracked; where K̄a decouples, the probes solve the pair's block alone).
 struct Refined {
     hi: f64,
     lam_hi: Vec<c64>,
     event: Event,
+    /// Only the pair's block was solved at `hi` (the other entries are predictions).
+    partial: bool,
 }
 
 /// A coalescence march over Ω² + β K̄a, resumable with another stop rule.
@@ -297,6 +299,29 @@ impl March {
             start += g.len();
         }
         Ok(out)
+    }
+
+    /// As [`March::tracked`] on block `k` alone: its branches solved and matched, every
+    /// other entry left at its prediction.
+    fn tracked_block(&mut self, k: usize, beta: f64, pred: &[c64]) -> Result<Vec<c64>> {
+        self.solves += 1;
+        let lam = self
+            .solver
+            .block_eigenvalues(k, &self.omega2, self.ka.as_ref(), beta)?;
+        let g = &self.solver.groups()[k];
+        let p: Vec<c64> = g.iter().map(|&i| pred[i]).collect();
+        let mut out = pred.to_vec();
+        for (&i, z) in g.iter().zip(match_branches(&p, &lam)) {
+            out[i] = z;
+        }
+        Ok(out)
+    }
+
+    /// The block of the pair (a, b) when K̄a decouples and both lie in it: its events
+    /// are refined, and its strength measured, on that block alone.
+    fn pair_block(&self, (a, b): (usize, usize)) -> Option<usize> {
+        let k = self.solver.block_of(a);
+        (self.solver.blocks() > 1 && self.solver.block_of(b) == k).then_some(k)
     }
 
     /// Whether a complex interval of a coupled pair of trusted branches may lie wholly
@@ -409,16 +434,24 @@ impl March {
                     first = Some(r);
                 }
             }
-            let Some(r) = first else {
+            let Some(mut r) = first else {
                 self.accept(nb, new);
                 continue;
             };
+            if r.partial {
+                // The step ends at the refined change of state: every block there.
+                r.lam_hi = self.tracked(r.hi, &r.lam_hi)?;
+            }
             let (a, b) = r.event.pair;
             if r.event.onset {
                 let omega = r.lam_hi[a].re.max(0.0).sqrt();
                 let mut c = Coalescence::opened((a, b), r.hi, omega);
-                c.strength = strength(&c, |b| {
-                    self.solver.eigenvalues(&self.omega2, self.ka.as_ref(), b)
+                let block = self.pair_block((a, b));
+                c.strength = strength(&c, |b| match block {
+                    Some(k) => self
+                        .solver
+                        .block_eigenvalues(k, &self.omega2, self.ka.as_ref(), b),
+                    None => self.solver.eigenvalues(&self.omega2, self.ka.as_ref(), b),
                 })?;
                 self.solves += 1;
                 self.found.push(c);
@@ -479,6 +512,7 @@ impl March {
     /// by the pair's state (real or complex) at each probe.
     fn refine(&mut self, ev: Event, nb: f64, lam_nb: &[c64]) -> Result<Refined> {
         let (a, b) = ev.pair;
+        let block = self.pair_block(ev.pair);
         let tol = self.search.refine_tolerance;
         let disc = |l: &[c64]| {
             let d = l[a] - l[b];
@@ -514,7 +548,10 @@ impl March {
                 .zip(&lam_hi)
                 .map(|(l, h)| l + (h - l) * t)
                 .collect();
-            let m = self.tracked(x, &pred)?;
+            let m = match block {
+                Some(k) => self.tracked_block(k, x, &pred)?,
+                None => self.tracked(x, &pred)?,
+            };
             let fx = (sign * disc(&m)).abs();
             if is_new(&m) {
                 hi = x;
@@ -538,6 +575,7 @@ impl March {
             hi,
             lam_hi,
             event: ev,
+            partial: block.is_some() && hi != nb,
         })
     }
 }

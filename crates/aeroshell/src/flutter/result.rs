@@ -142,6 +142,17 @@ pub struct FlutterResult {
     pub info: FlutterInfo,
 }
 
+impl FlutterResult {
+    /// The coalescence that gives β_cr (the first at least `min_strength` strong), out
+    /// of [`FlutterResult::coalescences`], where negligible ones may come before it.
+    pub fn critical(&self) -> Option<&Coalescence> {
+        let beta = self.beta_cr?;
+        self.coalescences
+            .iter()
+            .find(|c| c.beta_onset == beta && Some(c.modes) == self.coalescing_modes)
+    }
+}
+
 /// The counts of the loop beyond `max_modes` (a plate or panel that has not converged
 /// there): 1.5 × the last, up to `extended_max_modes` or the `available` modes.
 pub(super) fn extension_counts(opts: &FlutterOptions, available: usize) -> Vec<usize> {
