@@ -144,3 +144,18 @@ def test_weak_hump_comes_first_with_the_strong_onset_beside_it() -> None:
     assert res.strength is not None and res.strength < 0.01
     assert res.first_strong is not None and res.first_strong.modes == (1, 3)
     assert res.first_strong.beta_onset == pytest.approx(287.58, rel=1e-3)
+
+
+def test_trailing_edge_clamped_panel_reports_static_divergence() -> None:
+    """A panel clamped at its trailing edge x = a, free elsewhere (ν = 0: exact cylindrical
+    bending) diverges at the beam value λ = β a³/D = 6.3297 (root of Σ (−λ)ᵏ/(3k)!, the
+    Rust test `flutter::trailing_edge_clamped_panel_diverges_at_the_beam_value`); clamped
+    at the leading edge it flutters and never diverges."""
+    mat = ae.Material.isotropic(1.0e7, 0.0, 2.5e-4)
+    lam = ae.Laminate.single(mat, 0.01)
+    plate = ae.Plate(1.0, 1.0)
+    res = ae.Model(plate, lam, ae.BoundaryConditions("free", x1="clamped")).flutter()
+    assert res.divergence is not None and res.divergence.mode == 1
+    assert res.lambda_div == pytest.approx(6.329703, rel=1e-4)
+    res = ae.Model(plate, lam, ae.BoundaryConditions("free", x0="clamped")).flutter()
+    assert res.divergence is None and res.lambda_div is None and res.has_flutter

@@ -52,6 +52,16 @@ class Coalescence:
 
 
 @dataclass(frozen=True)
+class Divergence:
+    """Static divergence: the natural mode ``mode`` (1-based) whose ω² passes through
+    zero at ``beta`` (K + β Ka singular: the panel buckles under its own aerodynamic
+    load). It may come before ``beta_cr``; the flutter search does not stop at it."""
+
+    mode: int
+    beta: float
+
+
+@dataclass(frozen=True)
 class DampedBoundary:
     """The damped boundary: first β with a root in Re s > 0, its frequency |Im s|, μ
     there, and the seed's eq. 16 estimate of the same β."""
@@ -99,6 +109,7 @@ class FlutterResult:
     omega_star_cr: float | None
     first_strong: Coalescence | None
     coalescences: tuple[Coalescence, ...]
+    divergence: Divergence | None
     damped: DampedBoundary | None
     frequencies: NDArray[np.float64]
     loci: Loci
@@ -123,6 +134,13 @@ class FlutterResult:
         return self.mode_re + 1j * self.mode_im
 
     @property
+    def lambda_div(self) -> float | None:
+        """λ of the static divergence, β_div a³/D (as ``lambda_cr``), or None."""
+        if self.divergence is None:
+            return None
+        return self.divergence.beta * self.reference_length**3 / self.reference_rigidity
+
+    @property
     def has_flutter(self) -> bool:
         """True when a coalescence was found below ``beta_max``."""
         return self.beta_cr is not None
@@ -143,6 +161,9 @@ class FlutterResult:
             omega_star_cr=d["omega_star_cr"],
             first_strong=None if d["first_strong"] is None else Coalescence._from(d["first_strong"]),
             coalescences=tuple(Coalescence._from(c) for c in d["coalescences"]),
+            divergence=None
+            if d["divergence"] is None
+            else Divergence(int(d["divergence"]["mode"]), d["divergence"]["beta"]),
             damped=None if damped is None else DampedBoundary(**damped),
             frequencies=_array(d["frequencies"]),
             loci=Loci(

@@ -6,7 +6,9 @@ mod params;
 mod parts;
 
 pub use params::{Param, Params};
-pub use parts::{BoundaryNames, CoalescenceRecord, DampedRecord, ModeCountRecord};
+pub use parts::{
+    BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, ModeCountRecord,
+};
 
 use crate::nondim::Scales;
 use aeroshell::flutter::FlutterResult;
@@ -48,6 +50,9 @@ pub struct PointRecord {
     pub first_strong: Option<CoalescenceRecord>,
     /// Every coalescence interval found.
     pub coalescences: Option<Vec<CoalescenceRecord>>,
+    /// The first static divergence below `beta_searched` (a real ω² through zero; null:
+    /// none), which may come before β_cr.
+    pub divergence: Option<DivergenceRecord>,
     /// The damped boundary, when the case has damping (μ or ζ).
     pub damped: Option<DampedRecord>,
     /// Modes in the final flutter basis.
@@ -119,6 +124,7 @@ impl PointRecord {
             strength: None,
             first_strong: None,
             coalescences: None,
+            divergence: None,
             damped: None,
             modes_used: None,
             mode_count_converged: None,
@@ -157,6 +163,7 @@ impl PointRecord {
                 .map(|c| CoalescenceRecord::new(c, s))
                 .collect(),
         );
+        out.divergence = r.divergence.as_ref().map(|d| DivergenceRecord::new(d, s));
         out.damped = r.damped.as_ref().map(|d| DampedRecord::new(d, s));
         out.modes_used = Some(r.info.modes_used);
         out.mode_count_converged = Some(r.info.converged);

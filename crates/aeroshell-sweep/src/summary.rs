@@ -1,6 +1,6 @@
 //! The summary table printed by `sweep`: one line per point with its swept values,
 //! β*_cr, λ_cr, ω*_cr, the coalescing modes (starred when β_cr did not converge in the
-//! mode count) and the status; then the critical points.
+//! mode count), λ of static divergence where any point has one, and the status; then the critical points.
 
 use crate::run::RunOutput;
 use std::fmt::Write;
@@ -21,7 +21,13 @@ fn row(cells: &[String], widths: &[usize]) -> String {
 pub fn summary(out: &RunOutput) -> String {
     let mut head: Vec<String> = vec!["#".into()];
     head.extend(out.sweep_keys.iter().cloned());
-    head.extend(["beta*", "lambda", "omega*", "modes", "status"].map(String::from));
+    head.extend(["beta*", "lambda", "omega*", "modes"].map(String::from));
+    // Static divergence gets a column only where some point has one.
+    let divergence = out.points.iter().any(|p| p.divergence.is_some());
+    if divergence {
+        head.push("div lambda".into());
+    }
+    head.push("status".into());
     let rows: Vec<Vec<String>> = out
         .points
         .iter()
@@ -38,6 +44,9 @@ pub fn summary(out: &RunOutput) -> String {
             };
             let pair = p.coalescing_modes.map(|[i, j]| format!("{i}-{j}"));
             r.push(pair.unwrap_or_else(|| "-".into()) + star);
+            if divergence {
+                r.push(num(p.divergence.as_ref().map(|d| d.lambda)));
+            }
             r.push(p.status.lines().next().unwrap_or_default().to_string());
             r
         })
@@ -61,6 +70,10 @@ pub fn summary(out: &RunOutput) -> String {
         .any(|p| p.mode_count_converged == Some(false))
     {
         s += "* β_cr not converged in the mode count (see mode_count_history)\n";
+    }
+    if divergence {
+        s += "div lambda: static divergence (a real ω² through zero), reported beside β_cr \
+              and before it where smaller\n";
     }
     for c in &out.critical {
         let at = if c.params.0.is_empty() {

@@ -864,3 +864,58 @@ fn march_agrees_with_a_uniform_scan() {
         assert!(rel(march, hi) < 1e-5, "{name}: march {march} scan {hi}");
     }
 }
+
+/// A panel clamped at its trailing edge x = a and free elsewhere (isotropic, ν = 0, so
+/// that it deflects in cylindrical bending exactly) diverges statically: its first
+/// branch's ω² passes through zero at the beam value λ = β a³/D = 6.3297 (closed form,
+/// `reference::beam`; FE and modal truncation give ≤ 1e-4 on the default 8 × 8 mesh,
+/// measured 5e-6). The pair that later meets at ω² < 0 is no flutter (strength 0, never
+/// β_cr). Clamped at the leading edge instead, the same panel flutters and never diverges.
+#[test]
+fn trailing_edge_clamped_panel_diverges_at_the_beam_value() {
+    use super::reference::beam::divergence_lambda;
+    use aeroshell::laminate::Material;
+    use aeroshell::mesh::Boundary;
+    use aeroshell::{Geometry, Model, ModelOptions};
+    let (e, h) = (1.0e7, 0.01);
+    let mat = Material::isotropic(e, 0.0, 2.5e-4).unwrap();
+    let d = e * h * h * h / 12.0;
+    let solve = |x0: EdgeCondition, x1: EdgeCondition| {
+        let model = Model::new(
+            Geometry::Plate {
+                length: 1.0,
+                width: 1.0,
+            },
+            Laminate::single(mat, h).unwrap(),
+            Boundary {
+                x0,
+                x1,
+                ..Boundary::all(EdgeCondition::Free)
+            },
+            ModelOptions::default(),
+        )
+        .unwrap();
+        model
+            .flutter(&Flow::default(), &FlutterOptions::default())
+            .unwrap()
+    };
+    let r = solve(EdgeCondition::Free, EdgeCondition::Clamped);
+    let div = r.divergence.as_ref().expect("divergence");
+    let lambda = div.beta / d;
+    let want = divergence_lambda();
+    println!(
+        "trailing edge clamped: lambda_div {lambda:.6} (beam {want:.6}), mode {}",
+        div.mode
+    );
+    assert!((lambda / want - 1.0).abs() < 1e-4, "{lambda} vs {want}");
+    assert_eq!(div.mode, 1);
+    for c in &r.coalescences {
+        if c.omega == 0.0 {
+            assert_eq!(c.strength, 0.0, "{c:?}");
+            assert_ne!(r.beta_cr, Some(c.beta_onset), "{c:?}");
+        }
+    }
+    let r = solve(EdgeCondition::Clamped, EdgeCondition::Free);
+    assert!(r.divergence.is_none(), "{:?}", r.divergence);
+    assert!(r.beta_cr.is_some());
+}

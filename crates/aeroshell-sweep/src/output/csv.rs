@@ -5,7 +5,7 @@ use crate::record::PointRecord;
 use crate::run::RunOutput;
 
 /// Result columns after the swept keys.
-const COLUMNS: [&str; 22] = [
+const COLUMNS: [&str; 25] = [
     "status",
     "beta_cr",
     "omega_cr_rad_s",
@@ -18,6 +18,9 @@ const COLUMNS: [&str; 22] = [
     "damped_omega",
     "damped_mu",
     "damped_beta_eq16",
+    "divergence_beta",
+    "divergence_lambda",
+    "divergence_mode",
     "modes_used",
     "mode_count_converged",
     "beta_max",
@@ -66,6 +69,9 @@ fn row(p: &PointRecord) -> Vec<String> {
         opt(d.and_then(|d| d.omega)),
         opt(d.and_then(|d| d.mu)),
         opt(d.and_then(|d| d.beta_eq16)),
+        opt(p.divergence.as_ref().map(|v| v.beta)),
+        opt(p.divergence.as_ref().map(|v| v.lambda)),
+        opt(p.divergence.as_ref().map(|v| v.mode)),
         opt(p.modes_used),
         opt(p.mode_count_converged),
         opt(p.beta_max),

@@ -11,7 +11,8 @@
 //! seen half written.
 
 use crate::record::{
-    BoundaryNames, CoalescenceRecord, DampedRecord, ModeCountRecord, Params, PointRecord,
+    BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, ModeCountRecord, Params,
+    PointRecord,
 };
 use serde::de::{self, Deserializer, Visitor};
 use serde::{Deserialize, Serialize};
@@ -251,6 +252,14 @@ struct DampedLine {
 }
 
 #[derive(Deserialize)]
+struct DivergenceLine {
+    mode: usize,
+    beta: Exact,
+    beta_star: Exact,
+    lambda: Exact,
+}
+
+#[derive(Deserialize)]
 struct ModeCountLine {
     modes: usize,
     beta_cr: Option<Exact>,
@@ -280,6 +289,7 @@ struct RecordLine {
     strength: Option<Exact>,
     first_strong: Option<CoalescenceLine>,
     coalescences: Option<Vec<CoalescenceLine>>,
+    divergence: Option<DivergenceLine>,
     damped: Option<DampedLine>,
     modes_used: Option<usize>,
     mode_count_converged: Option<bool>,
@@ -315,6 +325,12 @@ impl RecordLine {
             coalescences: self
                 .coalescences
                 .map(|v| v.into_iter().map(Into::into).collect()),
+            divergence: self.divergence.map(|d| DivergenceRecord {
+                mode: d.mode,
+                beta: d.beta.0,
+                beta_star: d.beta_star.0,
+                lambda: d.lambda.0,
+            }),
             damped: self.damped.map(|d| DampedRecord {
                 beta: opt(d.beta),
                 beta_star: opt(d.beta_star),
@@ -390,6 +406,12 @@ mod tests {
                 strength: 4.4,
             }),
             coalescences: Some(vec![]),
+            divergence: Some(DivergenceRecord {
+                mode: 1,
+                beta: 6.25,
+                beta_star: 1.0 / 3.0,
+                lambda: 6.3297,
+            }),
             damped: Some(DampedRecord {
                 beta: Some(1.0 / 7.0),
                 beta_star: None,

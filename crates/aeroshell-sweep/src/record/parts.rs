@@ -1,8 +1,8 @@
 //! The structured parts of a point record: coalescence intervals, the damped boundary,
-//! the mode-count history and the edge conditions.
+//! static divergence, the mode-count history and the edge conditions.
 
 use crate::nondim::Scales;
-use aeroshell::flutter::{Coalescence, DampedBoundary};
+use aeroshell::flutter::{Coalescence, DampedBoundary, Divergence};
 use serde::Serialize;
 
 /// One coalescence interval: modes `[i, j]` (1-based, numbered as `frequencies_rad_s`)
@@ -65,6 +65,30 @@ impl DampedRecord {
             omega: d.omega,
             mu: d.mu,
             beta_eq16: d.beta_eq16,
+        }
+    }
+}
+
+/// Static divergence: a real branch's ω² through zero (K + β Ka singular).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DivergenceRecord {
+    /// The diverging mode, 1-based as `frequencies_rad_s`.
+    pub mode: usize,
+    /// β of divergence.
+    pub beta: f64,
+    /// β* of it.
+    pub beta_star: f64,
+    /// λ of it.
+    pub lambda: f64,
+}
+
+impl DivergenceRecord {
+    pub(super) fn new(d: &Divergence, s: &Scales) -> Self {
+        Self {
+            mode: d.branch + 1,
+            beta: d.beta,
+            beta_star: s.beta_star(d.beta),
+            lambda: s.lambda(d.beta),
         }
     }
 }

@@ -20,7 +20,7 @@
 //! marching again from β = 0.
 
 use super::blocks::BlockSolver;
-use super::result::{Coalescence, Loci, first_at_least};
+use super::result::{Coalescence, Divergence, Loci, first_at_least};
 use super::tracking::match_branches;
 use crate::eigen::nonsymmetric::{NonsymmetricWork, eigenvalues_into};
 use crate::error::Result;
@@ -220,6 +220,8 @@ pub struct March {
     state: Vec<bool>,
     found: Vec<Coalescence>,
     open: Vec<usize>,
+    /// Zero crossings of real trusted branches (static divergence), in order of β.
+    diverged: Vec<Divergence>,
     loci: Loci,
     solves: usize,
     last_step: f64,
@@ -248,6 +250,7 @@ impl March {
             state: vec![false; n],
             found: Vec::new(),
             open: Vec::new(),
+            diverged: Vec::new(),
             loci,
             solves: 0,
             last_step: 0.0,
@@ -259,6 +262,11 @@ impl March {
     /// Coalescences found so far, in order of onset.
     pub fn found(&self) -> &[Coalescence] {
         &self.found
+    }
+
+    /// Static divergences found so far (a real branch ω² through zero), in order of β.
+    pub fn divergences(&self) -> &[Divergence] {
+        &self.diverged
     }
 
     /// The β reached.
@@ -435,6 +443,7 @@ impl March {
                 }
             }
             let Some(mut r) = first else {
+                self.find_divergence(nb, &new)?;
                 self.accept(nb, new);
                 continue;
             };
@@ -465,8 +474,75 @@ impl March {
                 self.found[self.open[pos]].beta_end = Some(r.hi);
                 self.open.remove(pos);
             }
+            self.find_divergence(r.hi, &r.lam_hi)?;
             self.accept(r.hi, r.lam_hi);
         }
+        Ok(())
+    }
+
+    /// Records every trusted branch that is real at both ends of the step to `beta`
+    /// (eigenvalues `new`) and whose ω² passes from > 0 to ≤ 0 inside it: static
+    /// divergence, K + β Ka singular. The root is refined to the refine tolerance by
+    /// Illinois regula falsi on ω² itself, which is smooth (and nearly linear) through
+    /// it, on the branch's block alone.
+    fn find_divergence(&mut self, beta: f64, new: &[c64]) -> Result<()> {
+        let t = self.search.trusted.min(new.len());
+        let thr = complex_threshold(new);
+        let crossing: Vec<usize> = (0..t)
+            .filter(|&i| {
+                !self.state[i] && new[i].im.abs() <= thr && self.lam[i].re > 0.0 && new[i].re <= 0.0
+            })
+            .collect();
+        for i in crossing {
+            let block = (self.solver.blocks() > 1).then(|| self.solver.block_of(i));
+            let tol = self.search.refine_tolerance;
+            let (mut lo, mut hi) = (self.beta, beta);
+            let (mut lam_lo, mut lam_hi) = (self.lam.clone(), new.to_vec());
+            let (mut f_lo, mut f_hi) = (lam_lo[i].re, lam_hi[i].re);
+            let mut side = 0i8;
+            while hi - lo > tol * hi {
+                let pad = 0.5 * tol * hi;
+                let x = if f_lo > 0.0 && f_hi < 0.0 {
+                    lo + (hi - lo) * f_lo / (f_lo - f_hi)
+                } else {
+                    0.5 * (lo + hi)
+                };
+                let x = x.clamp(lo + pad, hi - pad);
+                let w = (x - lo) / (hi - lo);
+                let pred: Vec<c64> = lam_lo
+                    .iter()
+                    .zip(&lam_hi)
+                    .map(|(l, h)| l + (h - l) * w)
+                    .collect();
+                let m = match block {
+                    Some(k) => self.tracked_block(k, x, &pred)?,
+                    None => self.tracked(x, &pred)?,
+                };
+                if m[i].re <= 0.0 {
+                    hi = x;
+                    f_hi = m[i].re;
+                    lam_hi = m;
+                    if side == 1 {
+                        f_lo *= 0.5;
+                    }
+                    side = 1;
+                } else {
+                    lo = x;
+                    f_lo = m[i].re;
+                    lam_lo = m;
+                    if side == -1 {
+                        f_hi *= 0.5;
+                    }
+                    side = -1;
+                }
+            }
+            self.diverged.push(Divergence {
+                branch: i,
+                mode: i + 1,
+                beta: hi,
+            });
+        }
+        self.diverged.sort_by(|a, b| a.beta.total_cmp(&b.beta));
         Ok(())
     }
 
@@ -614,7 +690,13 @@ fn pairs(idx: &[usize], lam: &[c64]) -> Vec<(usize, usize)> {
 
 /// Growth rate over frequency, |Im √λ| / Re √λ, just past onset (1 % in β), with
 /// `eig(β)` the eigenvalues of Ω² + β K̄a.
+///
+/// A pair that meets at ω² ≤ 0 (two branches already through static divergence) is
+/// not flutter: strength 0.
 fn strength(c: &Coalescence, mut eig: impl FnMut(f64) -> Result<Vec<c64>>) -> Result<f64> {
+    if c.omega <= 0.0 {
+        return Ok(0.0);
+    }
     let b = c.beta_onset * 1.01;
     let target = c64::new(c.omega * c.omega, 0.0);
     let lam = eig(b)?;
@@ -720,5 +802,46 @@ mod tests {
         let end = found[0].beta_end.expect("interval closes");
         assert!((end - 1.5).abs() < 3e-9, "{end}");
         assert_eq!(*loci.beta.last().unwrap(), 2.0);
+    }
+
+    /// Static divergence: det(Ω² + β K̄a) = 0 with a real branch through zero. Coupled,
+    /// Ω² = diag(1, 4), K̄a = [[−1, 0.1], [−0.1, 0]]: det = 4 (1 − β) + 0.01 β² vanishes
+    /// at β = (4 − √15.84)/0.02 ≈ 1.0025; decoupled (K̄a = diag(−1, 0.5), two blocks) at
+    /// β = 1. Both refined to the tolerance, no coalescence reported.
+    #[test]
+    fn divergence_is_refined_to_tolerance() {
+        let s = CoalescenceSearch {
+            beta_max: 3.0,
+            refine_tolerance: 1e-9,
+            record_loci: false,
+            stop: Stop::Limit,
+            trusted: 2,
+        };
+        let coupled = Mat::from_fn(2, 2, |i, j| match (i, j) {
+            (0, 0) => -1.0,
+            (0, 1) => 0.1,
+            (1, 0) => -0.1,
+            _ => 0.0,
+        });
+        let decoupled = Mat::from_fn(2, 2, |i, j| match (i, j) {
+            (0, 0) => -1.0,
+            (1, 1) => 0.5,
+            _ => 0.0,
+        });
+        let exact = (4.0 - 15.84f64.sqrt()) / 0.02;
+        for (ka, want, blocks) in [(coupled, exact, 1), (decoupled, 1.0, 2)] {
+            let mut m = March::new(&[1.0, 4.0], ka.as_ref(), &s);
+            assert_eq!(m.blocks(), blocks);
+            m.run(Stop::Limit).unwrap();
+            let d = m.divergences();
+            assert_eq!(d.len(), 1, "{d:?}");
+            assert_eq!(d[0].branch, 0);
+            assert!(
+                (d[0].beta - want).abs() <= 2e-9 * want,
+                "{} vs {want}",
+                d[0].beta
+            );
+            assert!(m.found().is_empty(), "{:?}", m.found());
+        }
     }
 }

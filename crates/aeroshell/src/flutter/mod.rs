@@ -17,7 +17,9 @@ mod tracking;
 pub use damped::{DampedBoundary, damped_boundary};
 pub use march::{CoalescenceSearch, March, Stop, coalescences};
 pub use modal::{KeptModes, ModalBasis, Reduced};
-pub use result::{Coalescence, FlutterInfo, FlutterMode, FlutterResult, Loci, ModeCountStep};
+pub use result::{
+    Coalescence, Divergence, FlutterInfo, FlutterMode, FlutterResult, Loci, ModeCountStep,
+};
 pub use shells::{NScan, min_over_n};
 
 use crate::eigen::{EigenInfo, EigenOptions, Modes};

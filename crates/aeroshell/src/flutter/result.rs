@@ -41,6 +41,19 @@ impl Coalescence {
     }
 }
 
+/// Static divergence: a real branch's ω² through zero at `beta` (K + β Ka singular; the
+/// panel buckles under its own aerodynamic load rather than flutters).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Divergence {
+    /// The natural mode (1-based) whose branch crosses zero.
+    pub mode: usize,
+    /// The same as a branch index of the kept basis (0-based).
+    #[serde(skip)]
+    pub branch: usize,
+    /// β where ω² = 0.
+    pub beta: f64,
+}
+
 /// Eigenvalue loci for coalescence plots: at each β of the march, each branch's
 /// frequency Re √λ and growth rate Im √λ (branch i starts at natural mode i + 1).
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
@@ -130,6 +143,9 @@ pub struct FlutterResult {
     pub first_strong: Option<Coalescence>,
     /// Every coalescence interval opening below `info.beta_searched`.
     pub coalescences: Vec<Coalescence>,
+    /// The first static divergence below `info.beta_searched` (a real ω² through zero),
+    /// which may come before β_cr: the flutter search does not stop at it.
+    pub divergence: Option<Divergence>,
     /// Damped boundary, when the flow has damping or ζ > 0.
     pub damped: Option<DampedBoundary>,
     /// Natural frequencies of the basis, rad/s.
@@ -184,7 +200,10 @@ pub(super) fn mode_counts(opts: &FlutterOptions, available: usize) -> Vec<usize>
 
 /// The first coalescence of `found` (in order of onset) at least `strength` strong.
 pub(super) fn first_at_least(found: &[Coalescence], strength: f64) -> Option<&Coalescence> {
-    found.iter().find(|c| c.strength >= strength)
+    // A pair meeting at ω² ≤ 0 (both branches through divergence) is never flutter.
+    found
+        .iter()
+        .find(|c| c.strength >= strength && c.omega > 0.0)
 }
 
 /// The headline coalescence: the first at least `min_strength` strong.
@@ -355,6 +374,10 @@ pub(super) fn finish(
     });
     march.run(stop)?;
     let beta_searched = march.beta();
+    let divergence = march.divergences().first().map(|d| Divergence {
+        mode: red.modes.kept[d.branch] + 1,
+        ..d.clone()
+    });
     let (mut found, loci) = march.finish();
     // Branch indices → natural-mode numbers.
     for c in &mut found {
@@ -398,6 +421,7 @@ pub(super) fn finish(
         strength: first.as_ref().map(|c| c.strength),
         first_strong,
         coalescences: found,
+        divergence,
         damped,
         frequencies: red.modes.omega2[..n]
             .iter()

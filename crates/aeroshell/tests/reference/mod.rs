@@ -3,6 +3,7 @@
 //! Everything here takes the wall stiffness as plain data ([`Wall`]) and uses none of the core
 //! crate's element, assembly or flutter code, so the FE results can be tested against it:
 //!
+//! - [`beam`]: static divergence of a panel in cylindrical bending, closed form;
 //! - [`navier`]: simply supported specially orthotropic plate, closed form;
 //! - [`cylinder`]: simply supported (Hoff S2) circular cylinder, Sanders–Koiter, exact 3×3;
 //! - [`ritz_shell`]: Ritz along the generator for cylinders and cones (cos nθ exact), free
@@ -16,6 +17,7 @@
 //! - [`numerics`]: Gauss–Legendre, bubble-weighted Jacobi bases, eigen-solvers and the
 //!   undamped coalescence search shared by the Ritz modules.
 
+pub mod beam;
 pub mod cylinder;
 pub mod damping;
 pub mod navier;
