@@ -7,7 +7,8 @@ mod parts;
 
 pub use params::{Param, Params};
 pub use parts::{
-    BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, ModeCountRecord,
+    BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, MeshStepRecord,
+    ModeCountRecord,
 };
 
 use crate::nondim::Scales;
@@ -61,6 +62,11 @@ pub struct PointRecord {
     pub mode_count_converged: Option<bool>,
     /// β_cr against mode count.
     pub mode_count_history: Option<Vec<ModeCountRecord>>,
+    /// Whether β_cr agreed within 0.5 % on the last two meshes of the mesh-convergence
+    /// check (null: not checked: a strong coalescence, a given mesh, a strip).
+    pub mesh_converged: Option<bool>,
+    /// β_cr on each mesh of the check, the last one reported (null: not checked).
+    pub mesh_history: Option<Vec<MeshStepRecord>>,
     /// The β search limit.
     pub beta_max: Option<f64>,
     /// β the search reached: `coalescences` lists every interval opening below it (the
@@ -129,6 +135,8 @@ impl PointRecord {
             modes_used: None,
             mode_count_converged: None,
             mode_count_history: None,
+            mesh_converged: None,
+            mesh_history: None,
             beta_max: None,
             beta_searched: None,
             circumferential_model: setup.circumferential_model.clone(),

@@ -8,7 +8,7 @@ use crate::detail::{DIAGRAM_EXTENSION, PointDetail};
 use crate::model;
 use crate::nondim::Scales;
 use crate::plan::Point;
-use crate::record::{BoundaryNames, Param, Params, PointRecord, PointSetup};
+use crate::record::{BoundaryNames, MeshStepRecord, Param, Params, PointRecord, PointSetup};
 use crate::shapes::ShapeField;
 use aeroshell::flutter::{FlutterBases, FlutterOptions};
 use aeroshell::{Model, ModelOptions};
@@ -200,6 +200,28 @@ fn flutter(
 /// Called with each outcome as soon as its point is solved (on a worker thread).
 pub type OnSolved<'a> = &'a (dyn Fn(&Outcome) + Sync);
 
+/// One point on a group's shared model and bases; never fails (a failure or panic
+/// becomes the point's status).
+fn solve_one(
+    m: &Model,
+    bases: &FlutterBases<'_>,
+    point: &Point,
+    setup: &PointSetup,
+    detail: bool,
+) -> Outcome {
+    match catch_unwind(AssertUnwindSafe(|| flutter(m, bases, point, setup, detail))) {
+        Ok(Ok(o)) => o,
+        Ok(Err(e)) => Outcome {
+            record: PointRecord::failed(setup, e.to_string(), None),
+            detail: None,
+        },
+        Err(pm) => Outcome {
+            record: PointRecord::failed(setup, panic_message(pm), None),
+            detail: None,
+        },
+    }
+}
+
 /// Solves one structure group; never fails (a failure becomes the points' status).
 fn solve_group(
     points: &[&Point],
@@ -230,28 +252,143 @@ fn solve_group(
         Ok(b) => b,
         Err(e) => return fail(&e.to_string()),
     };
-    points
+    let case = &points[0].case;
+    let revolution = case.geometry.kind.is_revolution();
+    let check = case.mesh.converges(revolution);
+    let mut outcomes: Vec<Outcome> = points
         .par_iter()
         .zip(setups.par_iter())
         .map(|(p, su)| {
-            let r = catch_unwind(AssertUnwindSafe(|| {
-                flutter(&m, &bases, p, su, detail(p.index))
-            }));
-            let o = match r {
-                Ok(Ok(o)) => o,
-                Ok(Err(e)) => Outcome {
-                    record: PointRecord::failed(su, e.to_string(), None),
-                    detail: None,
-                },
-                Err(pm) => Outcome {
-                    record: PointRecord::failed(su, panic_message(pm), None),
-                    detail: None,
-                },
-            };
-            solved(&o);
+            let o = solve_one(&m, &bases, p, su, detail(p.index));
+            // Checked points are reported once their check is done.
+            if !check {
+                solved(&o);
+            }
             o
         })
-        .collect()
+        .collect();
+    if check {
+        // The case's mesh (a quarter-wave strip meshes half of its ny).
+        let mesh = setups[0].mesh;
+        converge_mesh(
+            points,
+            &setups,
+            &mut outcomes,
+            mesh,
+            fo.strong_threshold,
+            revolution,
+            detail,
+        );
+        outcomes.iter().for_each(solved);
+    }
+    outcomes
+}
+
+/// Relative change of β_cr between two meshes that counts as converged.
+const MESH_TOLERANCE: f64 = 5e-3;
+/// Refinements of the mesh-convergence check at most.
+const MESH_REFINEMENTS: usize = 3;
+/// Elements of the finest mesh the check builds at most (64 × 64).
+const MESH_MAX_ELEMENTS: usize = 4096;
+
+/// The mesh-convergence check. A weak coalescence (strength below the strong threshold)
+/// opens where two modes' small frequency gap says, and the mesh error of that gap is
+/// amplified in β: a clamped spherical panel's weak modes 3–4 onset moved by 16 % from
+/// its 9 × 9 default to 32 × 32 while its frequencies were within 0.3 %, and a weak
+/// crossing that passes `min_strength` on one mesh can fall below it on the next (a
+/// [45/−45]s square plate: β* 44.7 on 8 × 8, then 223.4, its strong modes 1–2). So every
+/// point of the group whose β_cr is such a coalescence is solved again on meshes refined
+/// by 1.5 in each direction (along the generator only, on a strip), one shared model and
+/// basis ladder per mesh, until β_cr agrees within 0.5 % on the last two meshes; at most
+/// three refinements and 64 × 64 elements. The last mesh's result is reported, with the
+/// history; strong coalescences (the classical plate and shell boundaries, converged on
+/// the default meshes: `crates/aeroshell/tests/`) are not checked.
+fn converge_mesh(
+    points: &[&Point],
+    setups: &[PointSetup],
+    outcomes: &mut [Outcome],
+    mesh: (usize, usize),
+    strong: f64,
+    revolution: bool,
+    detail: &(dyn Fn(usize) -> bool + Sync),
+) {
+    let weak = |o: &Outcome| {
+        o.record.status == "ok"
+            && o.record.beta_cr.is_some()
+            && o.record.strength.is_some_and(|s| s < strong)
+    };
+    let checked: Vec<usize> = (0..points.len()).filter(|&k| weak(&outcomes[k])).collect();
+    let step = |o: &Outcome| MeshStepRecord {
+        nx: o.record.mesh_nx,
+        ny: o.record.mesh_ny,
+        beta_cr: o.record.beta_cr,
+    };
+    let mut history: Vec<Vec<MeshStepRecord>> = outcomes.iter().map(|o| vec![step(o)]).collect();
+    let mut agreed = vec![false; points.len()];
+    let mut todo = checked.clone();
+    let (mut nx, mut ny) = mesh;
+    for _ in 0..MESH_REFINEMENTS {
+        if todo.is_empty() {
+            break;
+        }
+        nx = (3 * nx).div_ceil(2);
+        if !revolution {
+            ny = (3 * ny).div_ceil(2);
+        }
+        if nx * ny > MESH_MAX_ELEMENTS {
+            break;
+        }
+        let refined: Vec<Point> = todo
+            .iter()
+            .map(|&k| {
+                let mut p = points[k].clone();
+                p.case.mesh.nx = Some(nx as u32);
+                p.case.mesh.ny = Some(ny as u32);
+                p
+            })
+            .collect();
+        let Ok(Ok((m, fo))) = catch_unwind(AssertUnwindSafe(|| structure(&refined[0].case))) else {
+            break;
+        };
+        let Ok(bases) = FlutterBases::new(&m, &fo) else {
+            break;
+        };
+        let new: Vec<Outcome> = refined
+            .par_iter()
+            .zip(todo.par_iter())
+            .map(|(p, &k)| {
+                let su = PointSetup {
+                    mesh: (nx, ny),
+                    ..setups[k].clone()
+                };
+                solve_one(&m, &bases, p, &su, detail(p.index))
+            })
+            .collect();
+        let mut next = Vec::new();
+        for (&k, o) in todo.iter().zip(new) {
+            // A point that fails on the finer mesh keeps its last result, unconverged.
+            if o.record.status != "ok" {
+                continue;
+            }
+            let before = history[k].last().and_then(|s| s.beta_cr);
+            history[k].push(step(&o));
+            let agree = match (before, o.record.beta_cr) {
+                (Some(a), Some(b)) => ((b - a) / b).abs() <= MESH_TOLERANCE,
+                _ => false,
+            };
+            outcomes[k] = o;
+            agreed[k] = agree;
+            if !agree {
+                next.push(k);
+            }
+        }
+        todo = next;
+    }
+    for &k in &checked {
+        let r = &mut outcomes[k].record;
+        r.mesh_converged = Some(agreed[k]);
+        r.mesh_history = Some(std::mem::take(&mut history[k]));
+    }
 }
 
 /// Solves `points` in parallel (on the current rayon pool); outcomes in the order given.

@@ -5,7 +5,7 @@ use crate::record::PointRecord;
 use crate::run::RunOutput;
 
 /// Result columns after the swept keys.
-const COLUMNS: [&str; 25] = [
+const COLUMNS: [&str; 26] = [
     "status",
     "beta_cr",
     "omega_cr_rad_s",
@@ -23,6 +23,7 @@ const COLUMNS: [&str; 25] = [
     "divergence_mode",
     "modes_used",
     "mode_count_converged",
+    "mesh_converged",
     "beta_max",
     "beta_searched",
     "circumferential_model",
@@ -74,6 +75,7 @@ fn row(p: &PointRecord) -> Vec<String> {
         opt(p.divergence.as_ref().map(|v| v.mode)),
         opt(p.modes_used),
         opt(p.mode_count_converged),
+        opt(p.mesh_converged),
         opt(p.beta_max),
         opt(p.beta_searched),
         p.circumferential_model.clone().unwrap_or_default(),

@@ -11,8 +11,8 @@
 //! seen half written.
 
 use crate::record::{
-    BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, ModeCountRecord, Params,
-    PointRecord,
+    BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, MeshStepRecord,
+    ModeCountRecord, Params, PointRecord,
 };
 use serde::de::{self, Deserializer, Visitor};
 use serde::{Deserialize, Serialize};
@@ -260,6 +260,13 @@ struct DivergenceLine {
 }
 
 #[derive(Deserialize)]
+struct MeshStepLine {
+    nx: usize,
+    ny: usize,
+    beta_cr: Option<Exact>,
+}
+
+#[derive(Deserialize)]
 struct ModeCountLine {
     modes: usize,
     beta_cr: Option<Exact>,
@@ -294,6 +301,8 @@ struct RecordLine {
     modes_used: Option<usize>,
     mode_count_converged: Option<bool>,
     mode_count_history: Option<Vec<ModeCountLine>>,
+    mesh_converged: Option<bool>,
+    mesh_history: Option<Vec<MeshStepLine>>,
     beta_max: Option<Exact>,
     beta_searched: Option<Exact>,
     circumferential_model: Option<String>,
@@ -344,6 +353,16 @@ impl RecordLine {
                 v.into_iter()
                     .map(|m| ModeCountRecord {
                         modes: m.modes,
+                        beta_cr: opt(m.beta_cr),
+                    })
+                    .collect()
+            }),
+            mesh_converged: self.mesh_converged,
+            mesh_history: self.mesh_history.map(|v| {
+                v.into_iter()
+                    .map(|m| MeshStepRecord {
+                        nx: m.nx,
+                        ny: m.ny,
                         beta_cr: opt(m.beta_cr),
                     })
                     .collect()
@@ -424,6 +443,12 @@ mod tests {
             mode_count_history: Some(vec![ModeCountRecord {
                 modes: 12,
                 beta_cr: Some(0.1),
+            }]),
+            mesh_converged: Some(false),
+            mesh_history: Some(vec![MeshStepRecord {
+                nx: 8,
+                ny: 8,
+                beta_cr: Some(2.0 / 3.0),
             }]),
             beta_max: Some(9.75e7),
             beta_searched: Some(1.5e7),

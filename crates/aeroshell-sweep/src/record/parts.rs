@@ -93,6 +93,17 @@ impl DivergenceRecord {
     }
 }
 
+/// One mesh of the mesh-convergence check.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MeshStepRecord {
+    /// Elements along α1.
+    pub nx: usize,
+    /// Elements along α2.
+    pub ny: usize,
+    /// β_cr on it.
+    pub beta_cr: Option<f64>,
+}
+
 /// One step of the mode-count convergence loop.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ModeCountRecord {

@@ -168,3 +168,70 @@ ny = 12
     assert_eq!(p.strength, Some(critical.strength));
     assert_eq!(p.coalescing_modes, Some([1, 2]));
 }
+
+/// The mesh-convergence check. A T300 [45/−45]s square plate on its default 8 × 8 mesh
+/// has a weak crossing of modes 6–7 (strength 1.0e-4, just above `min_strength`) at
+/// β* 44.7; on finer meshes it falls below `min_strength` and β_cr is the strong modes
+/// 1–2 at β* ≈ 223.4. The check re-solves the weak point on 12 × 12 and 18 × 18, stops
+/// where two meshes agree within 0.5 %, and reports the last, within 0.5 % of a 24 × 24
+/// solution; `converge = false` keeps the default mesh's value, a given mesh is not
+/// checked, nor is a strong β_cr (the [0/90]s plate).
+#[test]
+fn weak_coalescences_are_checked_on_finer_meshes() {
+    let base = r#"
+title = "T300 [45/-45]s square plate"
+[materials.t300]
+e1 = 181.0e9
+e2 = 10.3e9
+g12 = 7.17e9
+nu12 = 0.28
+rho = 1600.0
+[laminate]
+material = "t300"
+layup = "[45/-45]s"
+thickness = 0.002
+[geometry]
+kind = "plate"
+length = 0.3
+width = 0.3
+[boundary]
+edges = "simply_supported"
+[aero]
+"#;
+    let run = |extra: &str| {
+        let src = format!("{base}{extra}");
+        let out = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();
+        out.points[0].clone()
+    };
+    let checked = run("");
+    let history = checked.mesh_history.clone().unwrap();
+    let meshes: Vec<(usize, usize)> = history.iter().map(|s| (s.nx, s.ny)).collect();
+    assert_eq!(meshes, [(8, 8), (12, 12), (18, 18)], "{history:?}");
+    assert_eq!(checked.mesh_converged, Some(true));
+    assert_eq!((checked.mesh_nx, checked.mesh_ny), (18, 18));
+    assert_eq!(checked.beta_cr, history[2].beta_cr);
+    let b = |s: &aeroshell_sweep::record::MeshStepRecord| s.beta_cr.unwrap();
+    assert!((b(&history[2]) / b(&history[1]) - 1.0).abs() <= 5e-3);
+    assert!((b(&history[1]) / b(&history[0]) - 1.0).abs() > 1.0);
+    assert_eq!(checked.coalescing_modes, Some([1, 2]));
+
+    let plain = run("[mesh]\nconverge = false\n");
+    assert_eq!(plain.mesh_history, None);
+    assert_eq!((plain.mesh_nx, plain.mesh_ny), (8, 8));
+    assert!(plain.strength.unwrap() < 1e-2, "{plain:?}");
+    assert_eq!(plain.beta_cr, history[0].beta_cr);
+
+    let fine = run("[mesh]\nnx = 24\nny = 24\n");
+    assert_eq!(fine.mesh_history, None, "a given mesh is not checked");
+    let rel = checked.beta_cr.unwrap() / fine.beta_cr.unwrap() - 1.0;
+    assert!(rel.abs() <= 5e-3, "{rel}");
+
+    let src = base.replace("[45/-45]s", "[0/90]s");
+    let cross = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();
+    let p = &cross.points[0];
+    assert!(
+        p.strength.unwrap() >= 1e-2 && p.mesh_history.is_none(),
+        "{p:?}"
+    );
+    assert_eq!((p.mesh_nx, p.mesh_ny), (8, 8));
+}
