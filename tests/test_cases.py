@@ -115,3 +115,28 @@ def test_case_files_run(path: Path) -> None:
     assert len(result) >= 1
     assert all(isinstance(p["status"], str) for p in result)
     assert any(p["status"] == "ok" for p in result), [p["status"] for p in result]
+
+
+def test_weak_coalescence_is_checked_on_finer_meshes() -> None:
+    """A T300 [45/−45]s square plate: the weak 8 × 8 crossing (β* 44.7) gives way to the
+    strong modes 1–2 (β* ≈ 223.5) on 12 × 12 and 18 × 18, which agree within 0.5 % (the
+    Rust test `plate::weak_coalescences_are_checked_on_finer_meshes`); ``converge = false``
+    keeps the default mesh, and so does ``Case.model()``."""
+    d: dict[str, Any] = {
+        "title": "T300 [45/-45]s square plate",
+        "materials": {"t300": {"e1": 181.0e9, "e2": 10.3e9, "g12": 7.17e9, "nu12": 0.28, "rho": 1600.0}},
+        "laminate": {"material": "t300", "layup": "[45/-45]s", "thickness": 0.002},
+        "geometry": {"kind": "plate", "length": 0.3, "width": 0.3},
+        "boundary": {"edges": "simply_supported"},
+        "aero": {},
+    }
+    p = ae.run_case(ae.Case.from_dict(d))[0]
+    assert p["mesh_converged"] is True and (p["mesh_nx"], p["mesh_ny"]) == (18, 18)
+    assert [(h["nx"], h["ny"]) for h in p["mesh_history"]] == [(8, 8), (12, 12), (18, 18)]
+    assert p["beta_star_cr"] == pytest.approx(223.5, rel=2e-3)
+    off = copy.deepcopy(d)
+    off["mesh"] = {"converge": False}
+    q = ae.run_case(ae.Case.from_dict(off))[0]
+    assert q["mesh_history"] is None and q["beta_star_cr"] == pytest.approx(44.69, rel=2e-3)
+    r = ae.Case.from_dict(d).model().flutter()
+    assert r.beta_star_cr == pytest.approx(q["beta_star_cr"], rel=1e-9)

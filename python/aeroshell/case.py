@@ -93,7 +93,9 @@ class Case:
         return [(dict(params), Case(c)) for params, c in self._case.points()]
 
     def model(self) -> Model:
-        """The :class:`~aeroshell.Model` of a case without a sweep."""
+        """The :class:`~aeroshell.Model` of a case without a sweep, on the case's mesh (or
+        the default one): the mesh-convergence check of weak coalescences belongs to
+        :func:`run_case` and :func:`sweep` only."""
         from .model import Model
 
         return Model.from_case(self)
@@ -179,7 +181,10 @@ class SweepResult:
 def run_case(case: CaseLike, threads: int | None = 1, progress: bool = False) -> SweepResult:
     """Solves every point of a case (its sweep, or the one analysis) on ``threads`` worker
     threads (default 1: the unit of work to hand to dask or multiprocessing; ``None``: every
-    core). A point that fails carries its reason in ``status``; only an invalid case raises."""
+    core). A point that fails carries its reason in ``status``; only an invalid case raises.
+    On plates and panels with the default mesh, a point whose β_cr is a weak coalescence
+    is solved again on finer meshes until two agree within 0.5 % (``mesh_history``,
+    ``mesh_converged``; ``[mesh] converge = false`` turns it off)."""
     c = Case.of(case)
     return SweepResult._from_json(_native.run_case(c._case, threads, progress))
 

@@ -180,7 +180,22 @@ impl LaminateSpec {
             (Some(code), None) => {
                 let s = self.symbol_values();
                 let refs: Vec<(&str, f64)> = s.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-                Ok(Laminate::from_layup(material, code, thickness, &refs)?)
+                Laminate::from_layup(material, code, thickness, &refs).map_err(|e| {
+                    let msg = e.to_string();
+                    if msg.contains("unknown symbol") {
+                        // Say where a symbol's value comes from.
+                        invalid(
+                            "laminate.layup",
+                            quoted(code),
+                            format!(
+                                "without unknown symbols ({msg}): sweep θ with sweep.theta_deg, \
+                                 or give a value with laminate.symbols.<name>"
+                            ),
+                        )
+                    } else {
+                        e.into()
+                    }
+                })
             }
             (None, Some(angles)) => {
                 self.no_symbols()?;
@@ -276,6 +291,23 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(p.build(&materials()).unwrap().plies()[0].angle_deg, 45.0);
+    }
+
+    /// θ in the layup with no value says where one comes from.
+    #[test]
+    fn an_unknown_symbol_names_its_sources() {
+        let e = layup("[0/±θ/90]s")
+            .build(&materials())
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("laminate.layup must be without unknown symbols"),
+            "{e}"
+        );
+        assert!(
+            e.contains("sweep.theta_deg") && e.contains("laminate.symbols"),
+            "{e}"
+        );
     }
 
     #[test]
