@@ -2,7 +2,10 @@
 # The cost of a flow-angle sweep of 19 angles (ψ = 0, 5, …, 90°) against one point, with
 # the release `sweep` CLI on one thread, for the seed's flow-angle cases (the plates of
 # Figs. 3–4 on their default 8 × 8 mesh, the panels of Figs. 18–19 on theirs).
-# Target (issue 4): the 19 angles cost < 3 × the one point. Prints min-of-3 wall times.
+# Target (issue 4): the 19 angles cost < 3 × the one point. Prints min-of-3 wall times,
+# with the default mesh-convergence check of weak coalescences (which re-solves such
+# points on finer meshes, each mesh with its own model and modes) and without it
+# (`[mesh] converge = false`: the reuse of one model and its modes across the angles).
 #   bash benches/compare/flow_sweep.sh [CASE.toml ...]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -22,12 +25,16 @@ best() { # best-of-3 wall time of `sweep $1`
   done
   echo "$all" | awk '{m = $1; for (i = 2; i <= NF; i++) if ($i < m) m = $i; print m}'
 }
-printf '%-44s %10s %10s %8s\n' case "1 angle" "19 angles" ratio
+printf '%-38s %-8s %10s %10s %8s\n' case "mesh" "1 angle" "19 angles" ratio
 for f in "${cases[@]}"; do
   name=$(basename "$f" .toml)
-  sed -E 's/^flow_angle_deg = \[.*\]/flow_angle_deg = [0]/' "$f" > "$tmp/one.toml"
-  sed -E 's/^flow_angle_deg = \[.*\]/flow_angle_deg = [0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90]/' "$f" > "$tmp/all.toml"
-  one=$(best "$tmp/one.toml")
-  all=$(best "$tmp/all.toml")
-  printf '%-44s %9.3fs %9.3fs %7.2fx\n' "$name" "$one" "$all" "$(echo "$all / $one" | bc -l)"
+  for mode in checked fixed; do
+    extra=""
+    [ "$mode" = fixed ] && extra=$'\n[mesh]\nconverge = false'
+    { sed -E 's/^flow_angle_deg = \[.*\]/flow_angle_deg = [0]/' "$f"; echo "$extra"; } > "$tmp/one.toml"
+    { sed -E 's/^flow_angle_deg = \[.*\]/flow_angle_deg = [0, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90]/' "$f"; echo "$extra"; } > "$tmp/all.toml"
+    one=$(best "$tmp/one.toml")
+    all=$(best "$tmp/all.toml")
+    printf '%-38s %-8s %9.3fs %9.3fs %7.2fx\n' "$name" "$mode" "$one" "$all" "$(echo "$all / $one" | bc -l)"
+  done
 done
