@@ -58,7 +58,7 @@ pub struct PointRecord {
     pub damped: Option<DampedRecord>,
     /// Modes in the final flutter basis.
     pub modes_used: Option<usize>,
-    /// Whether β_cr converged in the mode count (true for a fixed `modes.count`).
+    /// Whether β_cr converged in the mode count (null for a fixed `modes.count`: no loop).
     pub mode_count_converged: Option<bool>,
     /// β_cr against mode count.
     pub mode_count_history: Option<Vec<ModeCountRecord>>,
@@ -174,7 +174,8 @@ impl PointRecord {
         out.divergence = r.divergence.as_ref().map(|d| DivergenceRecord::new(d, s));
         out.damped = r.damped.as_ref().map(|d| DampedRecord::new(d, s));
         out.modes_used = Some(r.info.modes_used);
-        out.mode_count_converged = Some(r.info.converged);
+        // A fixed `modes.count` ran no convergence loop: null, not true.
+        out.mode_count_converged = (!r.info.fixed_count).then_some(r.info.converged);
         out.mode_count_history = Some(
             r.info
                 .history

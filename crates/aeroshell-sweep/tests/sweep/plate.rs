@@ -235,3 +235,18 @@ edges = "simply_supported"
     );
     assert_eq!((p.mesh_nx, p.mesh_ny), (8, 8));
 }
+
+/// A fixed `modes.count` runs no mode-count loop: `mode_count_converged` is null (the
+/// fixture plate has 12 modes); left to the solver, the loop's verdict is reported.
+#[test]
+fn a_fixed_mode_count_reports_no_convergence_verdict() {
+    let fixed = run_case(
+        &Case::from_toml_str(&super::support::plate("")).unwrap(),
+        &RunOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(fixed.points[0].mode_count_converged, None);
+    let free = super::support::plate("").replace("count = 12", "");
+    let free = run_case(&Case::from_toml_str(&free).unwrap(), &RunOptions::default()).unwrap();
+    assert_eq!(free.points[0].mode_count_converged, Some(true));
+}

@@ -106,6 +106,8 @@ pub struct FlutterInfo {
     pub modes_used: usize,
     /// The mode-count loop met its tolerance (always true for a fixed count).
     pub converged: bool,
+    /// The mode count was fixed (`modes` given): no convergence loop ran.
+    pub fixed_count: bool,
     /// β_cr against mode count.
     pub history: Vec<ModeCountStep>,
     /// Search limit used.
@@ -432,6 +434,7 @@ pub(super) fn finish(
         info: FlutterInfo {
             modes_used: n,
             converged,
+            fixed_count: opts.modes.is_some(),
             history,
             beta_max,
             beta_searched,
