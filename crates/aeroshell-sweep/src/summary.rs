@@ -1,6 +1,6 @@
 //! The summary table printed by `sweep`: one line per point with its swept values,
 //! β*_cr, λ_cr, ω*_cr, the coalescing modes (starred when β_cr did not converge in the
-//! mode count), λ of static divergence where any point has one, and the status; then the critical points.
+//! mode count, marked ~ when the mesh check did not converge), λ of static divergence where any point has one, and the status; then the critical points.
 
 use crate::run::RunOutput;
 use std::fmt::Write;
@@ -42,8 +42,13 @@ pub fn summary(out: &RunOutput) -> String {
             } else {
                 ""
             };
+            let mesh = if p.mesh_converged == Some(false) {
+                "~"
+            } else {
+                ""
+            };
             let pair = p.coalescing_modes.map(|[i, j]| format!("{i}-{j}"));
-            r.push(pair.unwrap_or_else(|| "-".into()) + star);
+            r.push(pair.unwrap_or_else(|| "-".into()) + star + mesh);
             if divergence {
                 r.push(num(p.divergence.as_ref().map(|d| d.lambda)));
             }
@@ -70,6 +75,9 @@ pub fn summary(out: &RunOutput) -> String {
         .any(|p| p.mode_count_converged == Some(false))
     {
         s += "* β_cr not converged in the mode count (see mode_count_history)\n";
+    }
+    if out.points.iter().any(|p| p.mesh_converged == Some(false)) {
+        s += "~ weak β_cr not converged in the mesh (see mesh_history)\n";
     }
     if divergence {
         s += "div lambda: static divergence (a real ω² through zero), reported beside β_cr \
