@@ -284,7 +284,7 @@ fn solve_group(
     outcomes
 }
 
-/// Relative change of β_cr between two meshes that counts as converged.
+/// Relative change of β_cr between meshes that counts as converged.
 const MESH_TOLERANCE: f64 = 5e-3;
 /// Refinements of the mesh-convergence check at most.
 const MESH_REFINEMENTS: usize = 3;
@@ -299,8 +299,9 @@ const MESH_MAX_ELEMENTS: usize = 4096;
 /// [45/−45]s square plate: β* 44.7 on 8 × 8, then 223.4, its strong modes 1–2). So every
 /// point of the group whose β_cr is such a coalescence is solved again on meshes refined
 /// by 1.5 in each direction (along the generator only, on a strip), one shared model and
-/// basis ladder per mesh, until β_cr agrees within 0.5 % on the last two meshes; at most
-/// three refinements and 64 × 64 elements. The last mesh's result is reported, with the
+/// basis ladder per mesh, until the last change of β_cr is within 0.5 % and no larger
+/// than the change before it (so three meshes at least); at most three refinements and
+/// 64 × 64 elements. The last mesh's result is reported, with the
 /// history; strong coalescences (the classical plate and shell boundaries, converged on
 /// the default meshes: `crates/aeroshell/tests/`) are not checked.
 fn converge_mesh(
@@ -370,10 +371,20 @@ fn converge_mesh(
             if o.record.status != "ok" {
                 continue;
             }
-            let before = history[k].last().and_then(|s| s.beta_cr);
             history[k].push(step(&o));
-            let agree = match (before, o.record.beta_cr) {
-                (Some(a), Some(b)) => ((b - a) / b).abs() <= MESH_TOLERANCE,
+            // Converged: the last change within the tolerance and no larger than the one
+            // before it (three meshes at least: two can agree by a crossing of a
+            // non-monotone history — a clamped–SS [45/−45]s plate at ψ = 60°: 8², 12²
+            // within 0.4 %, its neighbouring angles still moving by 1–3 % on 18²).
+            let change = |x: &MeshStepRecord, y: &MeshStepRecord| match (x.beta_cr, y.beta_cr) {
+                (Some(x), Some(y)) => ((y - x) / y).abs(),
+                _ => f64::INFINITY,
+            };
+            let agree = match history[k].as_slice() {
+                [.., a, b, c] => {
+                    let (last, prev) = (change(b, c), change(a, b));
+                    last <= MESH_TOLERANCE && last <= prev
+                }
                 _ => false,
             };
             outcomes[k] = o;
