@@ -919,3 +919,28 @@ fn trailing_edge_clamped_panel_diverges_at_the_beam_value() {
     assert!(r.divergence.is_none(), "{:?}", r.divergence);
     assert!(r.beta_cr.is_some());
 }
+
+/// A search limit below the flutter boundary: no count finds flutter, which never counts
+/// as converged, but the ladder stops at `max_modes` (120) instead of climbing to 480
+/// modes for nothing (it took minutes): β_cr none, unconverged, 120 modes.
+#[test]
+fn no_flutter_below_a_small_search_limit_stops_at_max_modes() {
+    let model = square_plate(
+        Laminate::single(alu(), 0.1).unwrap(),
+        EdgeCondition::SimplySupported,
+        8,
+    );
+    let opts = FlutterOptions {
+        beta_max: Some(10.0),
+        ..Default::default()
+    };
+    let flow = Flow {
+        flow_angle_deg: 40.0,
+        ..Default::default()
+    };
+    let r = model.flutter(&flow, &opts).unwrap();
+    assert_eq!(r.beta_cr, None);
+    assert!(!r.info.converged);
+    assert_eq!(r.info.modes_used, opts.max_modes);
+    assert!(r.info.history.iter().all(|h| h.beta_cr.is_none()));
+}

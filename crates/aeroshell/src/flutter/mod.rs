@@ -498,8 +498,11 @@ impl<'m> FlutterBases<'m> {
             };
             let red = b.modal.reduced(flow);
             let lp = result::count_loop(&red, &self.opts, &prior)?;
-            // Only the basis the loop settles on marches on to the final stop.
-            if lp.converged || k == last {
+            // Only the basis the loop settles on marches on to the final stop; with no
+            // flutter on any count up to `max_modes`, larger bases are not tried (see
+            // `count_loop`).
+            let none = result::no_flutter_yet(&lp.history) && red.len() >= self.opts.max_modes;
+            if lp.converged || k == last || none {
                 return result::finish(
                     self.model,
                     &red,

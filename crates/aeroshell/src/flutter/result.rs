@@ -239,6 +239,11 @@ fn agree(history: &[ModeCountStep], tol: f64) -> bool {
     }
 }
 
+/// Whether no count of `history` found flutter (none at all when it is empty).
+pub(super) fn no_flutter_yet(history: &[ModeCountStep]) -> bool {
+    history.iter().all(|s| s.beta_cr.is_none())
+}
+
 /// The mode-count loop on one basis: every count marched to its first onset.
 pub(super) struct CountLoop {
     /// β_cr against mode count, including the prior counts of smaller bases.
@@ -308,6 +313,12 @@ pub(super) fn count_loop(
     let mut chosen: Option<(usize, March)> = None;
     let mut converged = fixed;
     for &n in &counts {
+        // The counts beyond `max_modes` serve a β_cr that converges slowly (wide panels);
+        // with no flutter below the search limit on any count up to it (a small
+        // `beta_max`), they would only climb to 480 modes for nothing.
+        if n > opts.max_modes && no_flutter_yet(&history) && chosen.is_some() {
+            break;
+        }
         let mut march = March::new(&red.modes.omega2[..n], sub(&red.ka, n).as_ref(), &search(n));
         if let Some(b) = history.last().and_then(|s| s.beta_cr) {
             march.guide(b);
