@@ -254,7 +254,7 @@ fn solve_group(
     };
     let case = &points[0].case;
     let revolution = case.geometry.kind.is_revolution();
-    let check = case.mesh.converges(revolution);
+    let check = case.mesh.converges();
     let mut outcomes: Vec<Outcome> = points
         .par_iter()
         .zip(setups.par_iter())

@@ -265,15 +265,20 @@ pub fn candidate_harmonics(n: usize) -> Vec<usize> {
     (0..=6).map(|j| j * n).collect()
 }
 
-/// The multiples of n that `model`'s strip carries: the odd ones n, 3n, … 13n on a
+/// The multiples of n that `model`'s strip carries: the odd ones n, 3n, 5n, … on a
 /// quarter-wave strip (its antisymmetry at θ = π/2n removes 0, 2n, 4n, …, and over a
 /// quarter wave cos kθ of different odd k/n are orthogonal while cos nθ and cos 2nθ
-/// are not), else [`candidate_harmonics`].
+/// are not), else 0, n, 2n, …; at least up to 13n and 6n, and up to the highest the
+/// strip's ny elements can represent (2 ny multiples of n: each cubic Hermite element
+/// carries about a wave), so that a mode of a higher harmonic is never weighed against
+/// lower ones only and taken for n (a cyclic strip with ny = 64 kept harmonics 7n–9n of a
+/// cone as n-wave modes, and its β_cr came out 67 % low).
 pub fn strip_candidates(model: &Model, n: usize) -> Vec<usize> {
+    let top = (2 * model.mesh().ny()).max(6);
     if model.is_quarter_strip() {
-        (0..7).map(|j| (2 * j + 1) * n).collect()
+        (0..=top.max(6)).map(|j| (2 * j + 1) * n).collect()
     } else {
-        candidate_harmonics(n)
+        (0..=top).map(|j| j * n).collect()
     }
 }
 

@@ -469,7 +469,7 @@ impl Model {
     }
 
     /// On an n-wave strip (symmetric or cyclic) of a shell of revolution, n and the
-    /// quadrature that weighs a field's harmonics ([`strip_candidates`]: 0, n, … 6n; the
+    /// quadrature that weighs a field's harmonics ([`strip_candidates`]: 0, n, 2n, … up to the mesh; the
     /// odd multiples on a quarter-wave strip), tabulated on first use
     /// (every basis of the model classifies its modes with it); `None` otherwise.
     pub(crate) fn strip_harmonics(&self) -> Option<(usize, &HarmonicTable)> {

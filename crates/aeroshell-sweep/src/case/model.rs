@@ -15,20 +15,19 @@ pub struct MeshSpec {
     /// Elements along α2 (around the strip or circumference for shells of revolution).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ny: Option<u32>,
-    /// Mesh-convergence check of weak coalescences (see `crate::solve`): absent, on for
-    /// plates and panels on their default mesh; `true` also from a given mesh (and along
-    /// the generator of a strip); `false` never.
+    /// Mesh-convergence check of weak coalescences (see `crate::solve`): absent, on
+    /// where the mesh is the default one (a strip is refined along its generator);
+    /// `true` also from a given mesh; `false` never.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub converge: Option<bool>,
 }
 
 impl MeshSpec {
-    /// Whether a point of a case with this mesh table (on a shell of revolution or not)
-    /// gets the mesh-convergence check.
-    pub fn converges(&self, revolution: bool) -> bool {
+    /// Whether a point of a case with this mesh table gets the mesh-convergence check.
+    pub fn converges(&self) -> bool {
         match self.converge {
             Some(c) => c,
-            None => !revolution && self.nx.is_none() && self.ny.is_none(),
+            None => self.nx.is_none() && self.ny.is_none(),
         }
     }
 }
@@ -141,28 +140,27 @@ impl ShellSpec {
 mod tests {
     use super::*;
 
-    /// The check runs by default on plates and panels with the default mesh only; `true`
-    /// and `false` decide alone.
+    /// The check runs by default with the default mesh only; `true` and `false` decide
+    /// alone.
     #[test]
     fn mesh_convergence_default() {
-        let default = MeshSpec::default();
-        assert!(default.converges(false) && !default.converges(true));
+        assert!(MeshSpec::default().converges());
         let given = MeshSpec {
             nx: Some(12),
             ..Default::default()
         };
-        assert!(!given.converges(false));
+        assert!(!given.converges());
         let on = MeshSpec {
             nx: Some(12),
             converge: Some(true),
             ..Default::default()
         };
-        assert!(on.converges(false) && on.converges(true));
+        assert!(on.converges());
         let off = MeshSpec {
             converge: Some(false),
             ..Default::default()
         };
-        assert!(!off.converges(false));
+        assert!(!off.converges());
     }
 
     #[test]

@@ -61,3 +61,56 @@ fn a_failing_point_reports_its_error_and_the_sweep_goes_on() {
     assert_eq!(good.circumferential_model.as_deref(), Some("cyclic_strip"));
     assert_eq!(good.boundary.y1, "periodic");
 }
+
+/// The mesh check on a strip (along the generator): a simply supported 20° aluminium
+/// cone at n = 3 has a weak β_cr (modes 20–21, strength 2.6e-4) 45 % low on the default
+/// 20 × 4 strip, which made n = 3 the false minimum of its n-scan; refined, it settles
+/// within 0.5 % of a 90-element strip.
+#[test]
+fn a_weak_strip_coalescence_is_checked_along_the_generator() {
+    let cone = |mesh: &str| {
+        format!(
+            r#"
+title = "20 deg aluminium cone, n = 3"
+[materials.alu]
+e1 = 70.0e9
+e2 = 70.0e9
+g12 = 26.923076923e9
+nu12 = 0.3
+rho = 2700.0
+[laminate]
+material = "alu"
+layup = "[0]"
+thickness = 0.0015
+[geometry]
+kind = "cone"
+length = 0.8
+radius = 0.3
+semi_vertex_deg = 20.0
+[boundary]
+edges = "simply_supported"
+[aero]
+[shell]
+n = 3
+{mesh}
+"#
+        )
+    };
+    let run = |src: String| {
+        run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default())
+            .unwrap()
+            .points[0]
+            .clone()
+    };
+    let checked = run(cone(""));
+    let history = checked.mesh_history.clone().unwrap();
+    assert_eq!((history[0].nx, history[0].ny), (20, 4), "{history:?}");
+    assert!(history.iter().all(|s| s.ny == 4), "{history:?}");
+    assert_eq!(checked.mesh_converged, Some(true), "{history:?}");
+    let default = history[0].beta_cr.unwrap();
+    let fine = run(cone("[mesh]\nnx = 90\nny = 4\n"));
+    assert_eq!(fine.mesh_history, None);
+    let (b, f) = (checked.beta_cr.unwrap(), fine.beta_cr.unwrap());
+    assert!((b / f - 1.0).abs() <= 5e-3, "{b} vs {f}");
+    assert!(default < 0.7 * f, "{default} vs {f}");
+}
