@@ -127,13 +127,8 @@ fn curve_plots_add_the_first_strong_coalescence_where_it_differs() {
     assert!(!svg.contains("first strong coalescence"));
 }
 
-/// A negligible crossing (strength < `min_strength`) that opens before β_cr is listed
-/// in `coalescences` but does not name the pair: `coalescing_modes` is β_cr's own
-/// (a T300 [45/−45]s square plate on 12 × 12: modes 6–7 cross negligibly at β* ≈ 34,
-/// β_cr is modes 1–2 at β* ≈ 223).
-#[test]
-fn coalescing_modes_are_those_of_beta_cr_not_of_an_earlier_negligible_crossing() {
-    let src = r#"
+/// A simply supported T300 [45/−45]s square plate (a = 0.3, h = 0.002), default mesh.
+const T300_PLATE: &str = r#"
 title = "T300 [45/-45]s square plate"
 [materials.t300]
 e1 = 181.0e9
@@ -151,12 +146,17 @@ length = 0.3
 width = 0.3
 [boundary]
 edges = "simply_supported"
-[mesh]
-nx = 12
-ny = 12
 [aero]
 "#;
-    let out = run_case(&Case::from_toml_str(src).unwrap(), &RunOptions::default()).unwrap();
+
+/// A negligible crossing (strength < `min_strength`) that opens before β_cr is listed
+/// in `coalescences` but does not name the pair: `coalescing_modes` is β_cr's own
+/// (a T300 [45/−45]s square plate on 12 × 12: modes 6–7 cross negligibly at β* ≈ 34,
+/// β_cr is modes 1–2 at β* ≈ 223).
+#[test]
+fn coalescing_modes_are_those_of_beta_cr_not_of_an_earlier_negligible_crossing() {
+    let src = format!("{T300_PLATE}[mesh]\nnx = 12\nny = 12\n");
+    let out = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();
     let p = &out.points[0];
     let all = p.coalescences.as_ref().unwrap();
     let beta = p.beta_cr.unwrap();
@@ -178,26 +178,7 @@ ny = 12
 /// checked, nor is a strong β_cr (the [0/90]s plate).
 #[test]
 fn weak_coalescences_are_checked_on_finer_meshes() {
-    let base = r#"
-title = "T300 [45/-45]s square plate"
-[materials.t300]
-e1 = 181.0e9
-e2 = 10.3e9
-g12 = 7.17e9
-nu12 = 0.28
-rho = 1600.0
-[laminate]
-material = "t300"
-layup = "[45/-45]s"
-thickness = 0.002
-[geometry]
-kind = "plate"
-length = 0.3
-width = 0.3
-[boundary]
-edges = "simply_supported"
-[aero]
-"#;
+    let base = T300_PLATE;
     let run = |extra: &str| {
         let src = format!("{base}{extra}");
         let out = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();

@@ -495,47 +495,9 @@ impl March {
             .collect();
         for i in crossing {
             let block = (self.solver.blocks() > 1).then(|| self.solver.block_of(i));
-            let tol = self.search.refine_tolerance;
-            let (mut lo, mut hi) = (self.beta, beta);
-            let (mut lam_lo, mut lam_hi) = (self.lam.clone(), new.to_vec());
-            let (mut f_lo, mut f_hi) = (lam_lo[i].re, lam_hi[i].re);
-            let mut side = 0i8;
-            while hi - lo > tol * hi {
-                let pad = 0.5 * tol * hi;
-                let x = if f_lo > 0.0 && f_hi < 0.0 {
-                    lo + (hi - lo) * f_lo / (f_lo - f_hi)
-                } else {
-                    0.5 * (lo + hi)
-                };
-                let x = x.clamp(lo + pad, hi - pad);
-                let w = (x - lo) / (hi - lo);
-                let pred: Vec<c64> = lam_lo
-                    .iter()
-                    .zip(&lam_hi)
-                    .map(|(l, h)| l + (h - l) * w)
-                    .collect();
-                let m = match block {
-                    Some(k) => self.tracked_block(k, x, &pred)?,
-                    None => self.tracked(x, &pred)?,
-                };
-                if m[i].re <= 0.0 {
-                    hi = x;
-                    f_hi = m[i].re;
-                    lam_hi = m;
-                    if side == 1 {
-                        f_lo *= 0.5;
-                    }
-                    side = 1;
-                } else {
-                    lo = x;
-                    f_lo = m[i].re;
-                    lam_lo = m;
-                    if side == -1 {
-                        f_hi *= 0.5;
-                    }
-                    side = -1;
-                }
-            }
+            let lo = (self.beta, self.lam.clone(), self.lam[i].re);
+            let hi = (beta, new.to_vec(), new[i].re);
+            let (hi, _) = self.bracket(block, lo, hi, None, |m| (m[i].re <= 0.0, m[i].re.abs()))?;
             self.diverged.push(Divergence {
                 branch: i,
                 mode: i + 1,
@@ -583,31 +545,22 @@ impl March {
         out
     }
 
-    /// Brackets the change of state of `ev.pair` inside (β, nb] to the refine
-    /// tolerance by Illinois regula falsi on the pair's discriminant, the bracket kept
-    /// by the pair's state (real or complex) at each probe.
-    fn refine(&mut self, ev: Event, nb: f64, lam_nb: &[c64]) -> Result<Refined> {
-        let (a, b) = ev.pair;
-        let block = self.pair_block(ev.pair);
+    /// Safeguarded Illinois regula falsi on a bracket of a change of state, to the refine
+    /// tolerance: `lo` and `hi` are (β, tracked eigenvalues, f) with f > 0 on the old
+    /// side and f < 0 on the new one; `side(λ)` says whether eigenvalues λ are on the new
+    /// side and gives |f| there. `probe` is tried first; the probes solve block `block`
+    /// alone when given. Returns the first β of the new state and its eigenvalues.
+    fn bracket(
+        &mut self,
+        block: Option<usize>,
+        lo: (f64, Vec<c64>, f64),
+        hi: (f64, Vec<c64>, f64),
+        mut probe: Option<f64>,
+        side: impl Fn(&[c64]) -> (bool, f64),
+    ) -> Result<(f64, Vec<c64>)> {
         let tol = self.search.refine_tolerance;
-        let disc = |l: &[c64]| {
-            let d = l[a] - l[b];
-            (d * d).re
-        };
-        // The pair is in its new state when both branches are complex (onset) or both
-        // real (end).
-        let is_new = |l: &[c64]| {
-            let t = complex_threshold(l);
-            let c = (l[a].im.abs() > t, l[b].im.abs() > t);
-            if ev.onset { c.0 && c.1 } else { !c.0 && !c.1 }
-        };
-        let (mut lo, mut hi) = (self.beta, nb);
-        let mut probe = self.guide.filter(|&g| g > lo && g < hi);
-        let (mut lam_lo, mut lam_hi) = (self.lam.clone(), lam_nb.to_vec());
-        // f > 0 on the old side, < 0 on the new one.
-        let sign = if ev.onset { 1.0 } else { -1.0 };
-        let (mut f_lo, mut f_hi) = ((sign * disc(&lam_lo)).abs(), -(sign * disc(&lam_hi)).abs());
-        let mut side = 0i8;
+        let ((mut lo, mut lam_lo, mut f_lo), (mut hi, mut lam_hi, mut f_hi)) = (lo, hi);
+        let mut last = 0i8;
         while hi - lo > tol * hi {
             let pad = 0.5 * tol * hi;
             let x = if let Some(g) = probe.take() {
@@ -628,25 +581,53 @@ impl March {
                 Some(k) => self.tracked_block(k, x, &pred)?,
                 None => self.tracked(x, &pred)?,
             };
-            let fx = (sign * disc(&m)).abs();
-            if is_new(&m) {
+            let (new, fx) = side(&m);
+            if new {
                 hi = x;
                 lam_hi = m;
                 f_hi = -fx;
-                if side == 1 {
+                if last == 1 {
                     f_lo *= 0.5;
                 }
-                side = 1;
+                last = 1;
             } else {
                 lo = x;
                 lam_lo = m;
                 f_lo = fx;
-                if side == -1 {
+                if last == -1 {
                     f_hi *= 0.5;
                 }
-                side = -1;
+                last = -1;
             }
         }
+        Ok((hi, lam_hi))
+    }
+
+    /// Brackets the change of state of `ev.pair` inside (β, nb] to the refine
+    /// tolerance by Illinois regula falsi on the pair's discriminant, the bracket kept
+    /// by the pair's state (real or complex) at each probe.
+    fn refine(&mut self, ev: Event, nb: f64, lam_nb: &[c64]) -> Result<Refined> {
+        let (a, b) = ev.pair;
+        let block = self.pair_block(ev.pair);
+        let disc = |l: &[c64]| {
+            let d = l[a] - l[b];
+            (d * d).re
+        };
+        // The pair is in its new state when both branches are complex (onset) or both
+        // real (end).
+        let is_new = |l: &[c64]| {
+            let t = complex_threshold(l);
+            let c = (l[a].im.abs() > t, l[b].im.abs() > t);
+            if ev.onset { c.0 && c.1 } else { !c.0 && !c.1 }
+        };
+        let probe = self.guide.filter(|&g| g > self.beta && g < nb);
+        // |f| on either side; f > 0 on the old side, < 0 on the new one.
+        let sign = if ev.onset { 1.0 } else { -1.0 };
+        let lo = (self.beta, self.lam.clone(), (sign * disc(&self.lam)).abs());
+        let hi = (nb, lam_nb.to_vec(), -(sign * disc(lam_nb)).abs());
+        let (hi, lam_hi) = self.bracket(block, lo, hi, probe, |m| {
+            (is_new(m), (sign * disc(m)).abs())
+        })?;
         Ok(Refined {
             hi,
             lam_hi,
