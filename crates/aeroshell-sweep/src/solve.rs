@@ -268,13 +268,10 @@ fn solve_group(
         })
         .collect();
     if check {
-        // The case's mesh (a quarter-wave strip meshes half of its ny).
-        let mesh = setups[0].mesh;
         converge_mesh(
             points,
             &setups,
             &mut outcomes,
-            mesh,
             fo.strong_threshold,
             revolution,
             detail,
@@ -308,7 +305,6 @@ fn converge_mesh(
     points: &[&Point],
     setups: &[PointSetup],
     outcomes: &mut [Outcome],
-    mesh: (usize, usize),
     strong: f64,
     revolution: bool,
     detail: &(dyn Fn(usize) -> bool + Sync),
@@ -327,7 +323,8 @@ fn converge_mesh(
     let mut history: Vec<Vec<MeshStepRecord>> = outcomes.iter().map(|o| vec![step(o)]).collect();
     let mut agreed = vec![false; points.len()];
     let mut todo = checked.clone();
-    let (mut nx, mut ny) = mesh;
+    // The case's mesh (a quarter-wave strip's model meshes half of its ny).
+    let (mut nx, mut ny) = setups[0].mesh;
     for _ in 0..MESH_REFINEMENTS {
         if todo.is_empty() {
             break;
