@@ -140,3 +140,31 @@ def test_weak_coalescence_is_checked_on_finer_meshes() -> None:
     assert q["mesh_history"] is None and q["beta_star_cr"] == pytest.approx(44.69, rel=2e-3)
     r = ae.Case.from_dict(d).model().flutter()
     assert r.beta_star_cr == pytest.approx(q["beta_star_cr"], rel=1e-9)
+
+
+def test_aliased_strip_is_checked_around_the_circumference() -> None:
+    """A 60° [0/90/0] T300 cone at n = 2 on the default 2-element quarter strip: a
+    14-wave mode leaks into a 2-wave one (``circumferential_purity`` 0.985) and the strong
+    β_cr is 3 % low; the case runner refines ny (4, 6, 10) until it settles, as the Rust
+    test `cylinder::an_aliased_strip_mode_is_checked_around_the_circumference`. A model
+    with ny = 6 has pure modes and that β_cr."""
+    d: dict[str, Any] = {
+        "title": "60 deg [0/90/0] cone, n = 2",
+        "materials": {"t300": {"e1": 181.0e9, "e2": 10.3e9, "g12": 7.17e9, "nu12": 0.28, "rho": 1600.0}},
+        "laminate": {"material": "t300", "layup": "[0/90/0]", "thickness": 0.0015},
+        "geometry": {"kind": "cone", "length": 0.3, "radius": 0.15, "semi_vertex_deg": 60.0},
+        "boundary": {"x0": "clamped", "x1": "simply_supported"},
+        "aero": {},
+        "shell": {"n": 2},
+    }
+    p = ae.run_case(ae.Case.from_dict(d))[0]
+    assert [(h["nx"], h["ny"]) for h in p["mesh_history"]] == [(20, 4), (20, 6), (20, 10)]
+    assert p["mesh_converged"] is True and p["circumferential_purity"] > 0.9999
+    coarse = ae.Case.from_dict(d).model().flutter()
+    assert coarse.circumferential_purity is not None and coarse.circumferential_purity < 0.999
+    assert coarse.beta_cr is not None and coarse.beta_cr < 0.98 * p["beta_cr"]
+    fine = copy.deepcopy(d)
+    fine["mesh"] = {"nx": 20, "ny": 6}
+    r = ae.Case.from_dict(fine).model().flutter()
+    assert r.circumferential_purity is not None and r.circumferential_purity > 0.99999
+    assert r.beta_cr == pytest.approx(p["beta_cr"], rel=5e-3)

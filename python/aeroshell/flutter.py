@@ -98,6 +98,9 @@ class FlutterResult:
     Nondimensional values follow formulation.md with a the geometry's reference length
     and E2, ν12, ρ of the first ply's material: ``lambda_cr`` = β a³/D,
     ``beta_star_cr`` = β a³/(E2 h³), ``omega_star_cr`` = ω a² √(ρh/(E2 h³)).
+    ``circumferential_purity``: on a strip exact for its wall (cyclic, or symmetric
+    without bending–twisting coupling), the least share of harmonic n among the modes up
+    to β_cr's pair; below 0.999 the strip's θ mesh is too coarse (raise ``ny``).
     """
 
     beta_cr: float | None
@@ -122,6 +125,7 @@ class FlutterResult:
     beta_searched: float
     dropped_modes: tuple[int, ...]
     full_order_beta: float | None
+    circumferential_purity: float | None
     max_residual: float
     reference_length: float
     reference_rigidity: float
@@ -180,6 +184,7 @@ class FlutterResult:
             beta_searched=info["beta_searched"],
             dropped_modes=tuple(info["dropped_modes"]),
             full_order_beta=info["full_order_beta"],
+            circumferential_purity=info["circumferential_purity"],
             max_residual=info["eigen"]["max_residual"],
             reference_length=d["reference_length"],
             reference_rigidity=d["reference_rigidity"],

@@ -63,10 +63,15 @@ pub struct PointRecord {
     /// β_cr against mode count.
     pub mode_count_history: Option<Vec<ModeCountRecord>>,
     /// Whether β_cr agreed within 0.5 % on the last two meshes of the mesh-convergence
-    /// check (null: not checked: a strong coalescence, a given mesh, a strip).
+    /// check (null: not checked: a strong coalescence with pure harmonics, a given mesh).
     pub mesh_converged: Option<bool>,
     /// β_cr on each mesh of the check, the last one reported (null: not checked).
     pub mesh_history: Option<Vec<MeshStepRecord>>,
+    /// On a strip exact for its wall (cyclic, or symmetric without bending–twisting
+    /// coupling), with flutter: the least share of harmonic n among the kept modes up
+    /// to β_cr's pair (1 on a fine circumferential mesh; below 0.999 the mesh check
+    /// refines ny). Null elsewhere.
+    pub circumferential_purity: Option<f64>,
     /// The β search limit.
     pub beta_max: Option<f64>,
     /// β the search reached: `coalescences` lists every interval opening below it (the
@@ -137,6 +142,7 @@ impl PointRecord {
             mode_count_history: None,
             mesh_converged: None,
             mesh_history: None,
+            circumferential_purity: None,
             beta_max: None,
             beta_searched: None,
             circumferential_model: setup.circumferential_model.clone(),
@@ -186,6 +192,7 @@ impl PointRecord {
                 })
                 .collect(),
         );
+        out.circumferential_purity = r.info.circumferential_purity;
         out.beta_max = Some(r.info.beta_max);
         out.beta_searched = Some(r.info.beta_searched);
         out.dropped_modes = Some(r.info.dropped_modes.iter().map(|i| i + 1).collect());

@@ -287,6 +287,9 @@ const MESH_TOLERANCE: f64 = 5e-3;
 const MESH_REFINEMENTS: usize = 3;
 /// Elements of the finest mesh the check builds at most (64 × 64).
 const MESH_MAX_ELEMENTS: usize = 4096;
+/// Least share of harmonic n in the modes of β_cr on an exact strip below which the
+/// check refines the circumferential mesh (`FlutterInfo::circumferential_purity`).
+const PURITY_MIN: f64 = 0.999;
 
 /// The mesh-convergence check. A weak coalescence (strength below the strong threshold)
 /// opens where two modes' small frequency gap says, and the mesh error of that gap is
@@ -300,7 +303,15 @@ const MESH_MAX_ELEMENTS: usize = 4096;
 /// than the change before it (so three meshes at least); at most three refinements and
 /// 64 × 64 elements. The last mesh's result is reported, with the
 /// history; strong coalescences (the classical plate and shell boundaries, converged on
-/// the default meshes: `crates/aeroshell/tests/`) are not checked.
+/// the default meshes: `crates/aeroshell/tests/`) are not checked along the generator.
+///
+/// On a strip exact for its wall a point is also checked, in the circumferential mesh,
+/// when its modes up to β_cr's pair are not pure harmonics of n (share below
+/// [`PURITY_MIN`]): a mode of another harmonic near-degenerate with an n-wave mode
+/// leaks into it on a coarse θ mesh (a 60° [0/90/0] cone at n = 2 on the 2-element
+/// quarter strip: share 0.985, its strong β_cr 3 % low, frequencies right to 5 digits).
+/// Such points have ny refined by 1.5 at each step (rounded up to even, so that a
+/// quarter strip stays one), until the same agreement.
 fn converge_mesh(
     points: &[&Point],
     setups: &[PointSetup],
@@ -309,12 +320,23 @@ fn converge_mesh(
     revolution: bool,
     detail: &(dyn Fn(usize) -> bool + Sync),
 ) {
-    let weak = |o: &Outcome| {
-        o.record.status == "ok"
-            && o.record.beta_cr.is_some()
-            && o.record.strength.is_some_and(|s| s < strong)
-    };
-    let checked: Vec<usize> = (0..points.len()).filter(|&k| weak(&outcomes[k])).collect();
+    let solved = |o: &Outcome| o.record.status == "ok" && o.record.beta_cr.is_some();
+    let weak: Vec<bool> = outcomes
+        .iter()
+        .map(|o| solved(o) && o.record.strength.is_some_and(|s| s < strong))
+        .collect();
+    let impure: Vec<bool> = outcomes
+        .iter()
+        .map(|o| {
+            solved(o)
+                && o.record
+                    .circumferential_purity
+                    .is_some_and(|p| p < PURITY_MIN)
+        })
+        .collect();
+    let checked: Vec<usize> = (0..points.len())
+        .filter(|&k| weak[k] || impure[k])
+        .collect();
     let step = |o: &Outcome| MeshStepRecord {
         nx: o.record.mesh_nx,
         ny: o.record.mesh_ny,
@@ -329,9 +351,18 @@ fn converge_mesh(
         if todo.is_empty() {
             break;
         }
-        nx = (3 * nx).div_ceil(2);
         if !revolution {
+            nx = (3 * nx).div_ceil(2);
             ny = (3 * ny).div_ceil(2);
+        } else {
+            if todo.iter().any(|&k| weak[k]) {
+                nx = (3 * nx).div_ceil(2);
+            }
+            // Even, so that a quarter-wave strip stays one (4, 6, 10, 16; 8, 12, 18, 28).
+            if todo.iter().any(|&k| impure[k]) {
+                ny = (3 * ny).div_ceil(2);
+                ny += ny % 2;
+            }
         }
         if nx * ny > MESH_MAX_ELEMENTS {
             break;

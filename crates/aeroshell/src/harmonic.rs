@@ -169,6 +169,19 @@ impl HarmonicTable {
             .collect()
     }
 
+    /// For each column of `q`: its dominant harmonic ([`HarmonicTable::dominant`]) and
+    /// the share of harmonic `k` (0 when `k` is not tabulated). On a strip that is exact
+    /// for its wall a natural mode of an axisymmetric shell is one harmonic, so the share
+    /// of n of an n-wave mode below 1 is the θ-discretisation's aliasing (see
+    /// [`crate::flutter::FlutterInfo::circumferential_purity`]).
+    pub fn dominant_and_share_many(&self, q: MatRef<'_, f64>, k: usize) -> Vec<(usize, f64)> {
+        let at = self.ks.iter().position(|&x| x == k);
+        self.content_many(q)
+            .iter()
+            .map(|c| (self.largest(c), at.map_or(0.0, |j| c[j])))
+            .collect()
+    }
+
     /// The harmonic of the largest share (the last of equal ones).
     fn largest(&self, c: &[f64]) -> usize {
         let best = (0..self.ks.len())

@@ -491,6 +491,17 @@ impl Model {
             .map(|t| (n, t))
     }
 
+    /// True on an n-wave strip whose modes are exactly harmonics of n for this wall: a
+    /// cyclic strip (any laminate), or a symmetric strip of a wall without coupling of the
+    /// normal and the shear/twist terms ([`crate::laminate::Abd::is_reflection_symmetric`]).
+    /// A symmetric strip of an angle-ply wall is the seed's approximation: its modes mix
+    /// harmonics whatever the mesh.
+    pub fn is_exact_strip(&self) -> bool {
+        self.strip_harmonics().is_some()
+            && (self.options.circumferential == CircumferentialModel::CyclicStrip
+                || self.laminate.abd().is_reflection_symmetric())
+    }
+
     /// The lowest `count` natural modes (1 ≤ `count` ≤ [`Model::dofs`]; the residual
     /// tolerance must be finite and > 0).
     pub fn modes(&self, count: usize, opts: &EigenOptions) -> Result<(Modes, EigenInfo)> {

@@ -544,3 +544,137 @@ fn quarter_wave_strip_of_a_mirror_symmetric_wall_equals_the_cyclic_strip() {
         assert!(quarter.dofs() < 3 * 13 * 12, "{}", quarter.dofs());
     }
 }
+
+/// T300 (E1 = 181, E2 = 10.3, G12 = 7.17 GPa, ν12 = 0.28, ρ = 1600 kg/m³) [0/90/0] wall,
+/// h = 1.5 mm, and a 60° cone (generator 0.3 m, small-end radius 0.15 m) at n = 2 as a
+/// symmetric strip of `ny` elements (a quarter-wave strip of ny/2) and 20 along the
+/// generator.
+fn wide_cone(x0: EdgeCondition, x1: EdgeCondition, ny: usize) -> Model {
+    let t300 = aeroshell::laminate::Material::new(181e9, 10.3e9, 7.17e9, 0.28, 1600.0).unwrap();
+    Model::new(
+        Geometry::Cone {
+            length: 0.3,
+            radius: 0.15,
+            semi_vertex_deg: 60.0,
+        },
+        Laminate::from_angles(t300, &[0.0, 90.0, 0.0], 0.0015).unwrap(),
+        Boundary {
+            x0,
+            x1,
+            ..Boundary::all(EdgeCondition::Free)
+        },
+        ModelOptions {
+            n: Some(2),
+            nx: Some(20),
+            ny: Some(ny),
+            ..Default::default()
+        },
+    )
+    .unwrap()
+}
+
+/// The circumferential purity (`FlutterInfo::circumferential_purity`) measures the θ
+/// mesh: on the default 2-element quarter strip of a 60° [0/90/0] cone at n = 2, modes of
+/// harmonics 6n–7n near-degenerate with 2-wave modes leak into them (share 0.997 with both
+/// ends simply supported, 0.9989 clamped, 0.985 clamped–SS), and β_cr is off against the
+/// Ritz solution along the generator (exact cos nθ, 28 terms, converged to 1e-9) by
+/// +9 % (SS: another pair comes first) and +0.4 % (clamped) though every frequency is
+/// right to 5 digits. From 3 elements on the quarter wave the share is > 0.99999 and
+/// β_cr within 0.3 % of Ritz (measured 0.1 % SS, 0.02 % clamped: the 20 elements
+/// along the generator). Off exact strips there is no purity: a plate, and a symmetric
+/// strip of an angle-ply wall, whose modes mix harmonics whatever the mesh.
+#[test]
+fn circumferential_purity_flags_an_aliased_strip_and_refining_ny_meets_ritz() {
+    use EdgeCondition::{Clamped, SimplySupported};
+    let wall = Wall::from_plies(
+        181e9,
+        10.3e9,
+        7.17e9,
+        0.28,
+        1600.0,
+        &[0.0, 90.0, 0.0],
+        0.0015,
+    );
+    for (edge, clamped, coarse_error) in [(SimplySupported, false, 0.05), (Clamped, true, 2e-3)] {
+        let geom = ShellGeom {
+            length: 0.3,
+            r1: 0.15,
+            semi_vertex_deg: 60.0,
+            clamped,
+        };
+        let (ritz, _) = shell_flutter_beta(&wall, &geom, 2, 28);
+        for ny in [4, 6, 8] {
+            let m = wide_cone(edge, edge, ny);
+            assert!(m.is_exact_strip() && m.is_quarter_strip());
+            let r = m
+                .flutter(&Flow::default(), &FlutterOptions::default())
+                .unwrap();
+            let (beta, purity) = (r.beta_cr.unwrap(), r.info.circumferential_purity.unwrap());
+            println!("{edge:?} ny = {ny}: β_cr {beta:.6e} (Ritz {ritz:.6e}), purity {purity:.8}");
+            assert!(r.info.converged, "{edge:?} ny = {ny}: {:?}", r.info.history);
+            if ny == 4 {
+                assert!(purity < 0.999, "{edge:?}: {purity}");
+                assert!(rel(beta, ritz) > coarse_error, "{edge:?}: {beta} vs {ritz}");
+            } else {
+                assert!(purity > 0.99999, "{edge:?} ny = {ny}: {purity}");
+                assert!(
+                    rel(beta, ritz) < 3e-3,
+                    "{edge:?} ny = {ny}: {beta} vs {ritz}"
+                );
+            }
+        }
+    }
+    let ap = angle_ply_cylinder(CircumferentialModel::SymmetricStrip, None);
+    assert!(!ap.is_exact_strip());
+    let r = ap
+        .flutter(&Flow::default(), &FlutterOptions::default())
+        .unwrap();
+    assert!(r.beta_cr.is_some() && r.info.circumferential_purity.is_none());
+    let cyclic = angle_ply_cylinder(CircumferentialModel::CyclicStrip, None);
+    assert!(cyclic.is_exact_strip());
+    let plate = square_plate(
+        Laminate::single(alu(), 0.1).unwrap(),
+        EdgeCondition::SimplySupported,
+        6,
+    );
+    let r = plate
+        .flutter(&Flow::default(), &FlutterOptions::default())
+        .unwrap();
+    assert!(r.beta_cr.is_some() && r.info.circumferential_purity.is_none());
+}
+
+/// A strip's basis grows past 2 × `max_modes` modes while its loop has not converged and
+/// it keeps fewer than `max_modes`: on the clamped–SS 60° cone with 8 elements on the
+/// quarter wave, harmonics 6, 10, 14, … make up all but 23 of the first 240 modes, and
+/// the loop stopped there unconverged (β_cr still moving 0.2 % a step); now it goes on
+/// to a converged count, within 0.1 % of the 4-element quarter strip's converged β_cr.
+#[test]
+fn a_crowded_strip_basis_grows_until_its_loop_converges() {
+    use EdgeCondition::{Clamped, SimplySupported};
+    let fine = wide_cone(Clamped, SimplySupported, 16);
+    let r = fine
+        .flutter(&Flow::default(), &FlutterOptions::default())
+        .unwrap();
+    let coarse = wide_cone(Clamped, SimplySupported, 8)
+        .flutter(&Flow::default(), &FlutterOptions::default())
+        .unwrap();
+    println!(
+        "ny = 16: {:?} modes {} {:?}; other harmonics {}",
+        r.beta_cr,
+        r.info.modes_used,
+        r.info.history,
+        r.info.other_harmonic_modes.len()
+    );
+    assert!(
+        r.info.converged && coarse.info.converged,
+        "{:?}",
+        r.info.history
+    );
+    assert!(
+        r.info.other_harmonic_modes.len() > 240 - 23,
+        "{}",
+        r.info.other_harmonic_modes.len()
+    );
+    let (b, c) = (r.beta_cr.unwrap(), coarse.beta_cr.unwrap());
+    assert!(rel(b, c) < 1e-3, "{b} vs {c}");
+}

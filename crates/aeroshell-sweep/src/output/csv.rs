@@ -5,7 +5,7 @@ use crate::record::PointRecord;
 use crate::run::RunOutput;
 
 /// Result columns after the swept keys.
-const COLUMNS: [&str; 26] = [
+const COLUMNS: [&str; 27] = [
     "status",
     "beta_cr",
     "omega_cr_rad_s",
@@ -24,6 +24,7 @@ const COLUMNS: [&str; 26] = [
     "modes_used",
     "mode_count_converged",
     "mesh_converged",
+    "circumferential_purity",
     "beta_max",
     "beta_searched",
     "circumferential_model",
@@ -76,6 +77,7 @@ fn row(p: &PointRecord) -> Vec<String> {
         opt(p.modes_used),
         opt(p.mode_count_converged),
         opt(p.mesh_converged),
+        opt(p.circumferential_purity),
         opt(p.beta_max),
         opt(p.beta_searched),
         p.circumferential_model.clone().unwrap_or_default(),

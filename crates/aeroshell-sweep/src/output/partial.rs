@@ -303,6 +303,7 @@ struct RecordLine {
     mode_count_history: Option<Vec<ModeCountLine>>,
     mesh_converged: Option<bool>,
     mesh_history: Option<Vec<MeshStepLine>>,
+    circumferential_purity: Option<Exact>,
     beta_max: Option<Exact>,
     beta_searched: Option<Exact>,
     circumferential_model: Option<String>,
@@ -367,6 +368,7 @@ impl RecordLine {
                     })
                     .collect()
             }),
+            circumferential_purity: opt(self.circumferential_purity),
             beta_max: opt(self.beta_max),
             beta_searched: opt(self.beta_searched),
             circumferential_model: self.circumferential_model,
@@ -450,6 +452,7 @@ mod tests {
                 ny: 8,
                 beta_cr: Some(2.0 / 3.0),
             }]),
+            circumferential_purity: Some(0.9987654321),
             beta_max: Some(9.75e7),
             beta_searched: Some(1.5e7),
             circumferential_model: Some("cyclic_strip".into()),

@@ -114,3 +114,74 @@ n = 3
     assert!((b / f - 1.0).abs() <= 5e-3, "{b} vs {f}");
     assert!(default < 0.7 * f, "{default} vs {f}");
 }
+
+/// The mesh check in the circumferential mesh: a 60° [0/90/0] T300 cone (clamped small
+/// end, simply supported large end) at n = 2 has a strong β_cr (modes 3–4, 0.022) that
+/// the generator check would leave, but on the default 2-element quarter strip a 14-wave
+/// mode near-degenerate with the 2-wave mode 2 leaks into it (harmonic-2 share 0.985,
+/// frequencies right to 5 digits): β_cr 3 % low. The check refines ny (4, 6, 10) and
+/// settles within 0.5 % of a 16-element strip (8 elements on the quarter wave) with
+/// 40 elements along the generator; the cyclic strip (no symmetry imposed, every
+/// harmonic of 2 on one full wave) agrees.
+#[test]
+fn an_aliased_strip_mode_is_checked_around_the_circumference() {
+    let cone = |extra: &str| {
+        format!(
+            r#"
+title = "60 deg [0/90/0] cone, n = 2"
+[materials.t300]
+e1 = 181e9
+e2 = 10.3e9
+g12 = 7.17e9
+nu12 = 0.28
+rho = 1600.0
+[laminate]
+material = "t300"
+layup = "[0/90/0]"
+thickness = 0.0015
+[geometry]
+kind = "cone"
+length = 0.3
+radius = 0.15
+semi_vertex_deg = 60.0
+[boundary]
+x0 = "clamped"
+x1 = "simply_supported"
+[aero]
+[shell]
+n = 2
+{extra}
+"#
+        )
+    };
+    let run = |src: String| {
+        run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default())
+            .unwrap()
+            .points[0]
+            .clone()
+    };
+    let checked = run(cone(""));
+    let history = checked.mesh_history.clone().unwrap();
+    let meshes: Vec<_> = history.iter().map(|s| (s.nx, s.ny)).collect();
+    assert_eq!(meshes, [(20, 4), (20, 6), (20, 10)], "{history:?}");
+    assert_eq!(checked.mesh_converged, Some(true), "{history:?}");
+    assert!(
+        checked.circumferential_purity.unwrap() > 0.9999,
+        "{checked:?}"
+    );
+    let fine = run(cone("[mesh]\nnx = 40\nny = 16\n"));
+    assert_eq!(fine.mesh_history, None);
+    assert_eq!(fine.mode_count_converged, Some(true));
+    let cyclic = run(cone(
+        "circumferential_model = \"cyclic_strip\"\n[mesh]\nnx = 20\nny = 16\n",
+    ));
+    let (b, f, c) = (
+        checked.beta_cr.unwrap(),
+        fine.beta_cr.unwrap(),
+        cyclic.beta_cr.unwrap(),
+    );
+    assert!((b / f - 1.0).abs() <= 5e-3, "{b} vs {f}");
+    assert!((c / f - 1.0).abs() <= 5e-3, "cyclic {c} vs {f}");
+    let default = history[0].beta_cr.unwrap();
+    assert!(default < 0.98 * f, "{default} vs {f}");
+}

@@ -301,6 +301,17 @@ pub struct FlutterBases<'m> {
     bases: Vec<OnceLock<Result<Basis>>>,
 }
 
+/// Placeholder size of a strip basis sized from the one below it: enough modes for the
+/// loop's next count above the kept ones at the share kept so far (+ 8), at most
+/// [`STRIP_MAX_FACTOR`] × `max_modes` and the DOFs.
+const STRIP_SIZE: usize = 0;
+/// Strip bases beyond 2 × `max_modes` at most.
+const STRIP_EXTENSIONS: usize = 3;
+/// A strip basis holds at most this many × `max_modes` modes (the cost: Fig. 8's 250
+/// points 26 s → 51 s on 2 threads when its 47 unconverged points could climb to 120
+/// kept modes from up to 480).
+const STRIP_MAX_FACTOR: usize = 4;
+
 /// Largest residual of a basis whose modes the next basis is built on (deflated
 /// from its Lanczos); the sparse path's pairs come out ≈ 1e-11…1e-9.
 const EXTEND_MAX_RESIDUAL: f64 = 1e-8;
@@ -373,6 +384,14 @@ impl<'m> FlutterBases<'m> {
         sizes.push(limit);
         sizes.extend(result::extension_counts(opts, n));
         sizes.dedup();
+        // A strip whose other harmonics crowd its spectrum keeps fewer than `max_modes`
+        // of even 2 × `max_modes` modes (a 60° cone at n = 2: 23 of 240 on a 16-element
+        // symmetric strip, 14 on a 64-element cyclic one, its β_cr still moving by 20 %
+        // a step): while its loop has not converged, larger bases follow, each sized by
+        // the share kept so far ([`STRIP_SIZE`]).
+        if strip && opts.modes.is_none() {
+            sizes.extend([STRIP_SIZE; STRIP_EXTENSIONS]);
+        }
         Ok(Self {
             model,
             opts: *opts,
@@ -389,7 +408,12 @@ impl<'m> FlutterBases<'m> {
                     0 => None,
                     _ => self.basis(k - 1).ok().map(|b| (&b.modes, &b.info)),
                 };
-                let (mut modes, mut info) = self.natural_modes(self.sizes[k], prior)?;
+                // (A strip size follows a basis below it: sizes[0] is a number.)
+                let count = match self.sizes[k] {
+                    STRIP_SIZE => self.strip_size(self.basis(k - 1)?),
+                    s => s,
+                };
+                let (mut modes, mut info) = self.natural_modes(count, prior)?;
                 let mut modal = ModalBasis::new(self.model, &modes);
                 // A fixed count on a strip means that many n-wave modes: while the
                 // natural modes hold fewer (the other harmonics are left out), compute
@@ -420,6 +444,34 @@ impl<'m> FlutterBases<'m> {
             })
             .as_ref()
             .map_err(Clone::clone)
+    }
+
+    /// The size of a strip basis following `below` ([`STRIP_SIZE`]).
+    fn strip_size(&self, below: &Basis) -> usize {
+        let (computed, kept) = (below.modes.len(), below.modal.len().max(1));
+        let target = result::mode_counts(&self.opts, usize::MAX)
+            .into_iter()
+            .find(|&c| c > kept)
+            .unwrap_or(self.opts.max_modes);
+        ((computed * target).div_ceil(kept) + 8).min(self.strip_cap())
+    }
+
+    /// The most modes a strip basis holds ([`STRIP_MAX_FACTOR`], the DOFs).
+    fn strip_cap(&self) -> usize {
+        (STRIP_MAX_FACTOR * self.opts.max_modes).min(self.model.dofs())
+    }
+
+    /// Whether the loop may go on from basis `k`: a next size exists, and a strip's
+    /// next basis ([`STRIP_SIZE`]) is needed (fewer than `max_modes` kept) and possible
+    /// (fewer modes than its cap).
+    fn has_next(&self, k: usize, b: &Basis) -> bool {
+        match self.sizes.get(k + 1) {
+            None => false,
+            Some(&STRIP_SIZE) => {
+                b.modal.len() < self.opts.max_modes && b.modes.len() < self.strip_cap()
+            }
+            Some(_) => true,
+        }
     }
 
     /// The lowest `count` natural modes, extending `prior` (an earlier basis of this
@@ -467,7 +519,6 @@ impl<'m> FlutterBases<'m> {
         flow.validate()?;
         check_flow_on(self.model, flow)?;
         check_extension(extend_past_strong)?;
-        let last = self.sizes.len() - 1;
         let mut prior = Vec::new();
         // The last unconverged basis and its loop: the answer when the next basis
         // cannot be computed.
@@ -489,10 +540,10 @@ impl<'m> FlutterBases<'m> {
                         lp,
                         extend_past_strong,
                     )?;
-                    r.info.basis_error = Some(format!(
-                        "basis of {} modes not computed: {e}",
-                        self.sizes[k]
-                    ));
+                    r.info.basis_error = Some(match self.sizes[k] {
+                        STRIP_SIZE => format!("larger strip basis not computed: {e}"),
+                        s => format!("basis of {s} modes not computed: {e}"),
+                    });
                     return Ok(r);
                 }
             };
@@ -502,7 +553,7 @@ impl<'m> FlutterBases<'m> {
             // flutter on any count up to `max_modes`, larger bases are not tried (see
             // `count_loop`).
             let none = result::no_flutter_yet(&lp.history) && red.len() >= self.opts.max_modes;
-            if lp.converged || k == last || none {
+            if lp.converged || !self.has_next(k, b) || none {
                 return result::finish(
                     self.model,
                     &red,

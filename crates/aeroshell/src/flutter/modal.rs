@@ -23,6 +23,10 @@ pub struct KeptModes {
     /// Modes of other circumferential harmonics (0, 2n, 3n, …) left out of the basis of
     /// an n-wave strip.
     pub other_harmonics: Vec<usize>,
+    /// On a strip exact for its wall ([`Model::is_exact_strip`]): the share of harmonic
+    /// n in each kept mode (1 in the limit of a fine circumferential mesh); `None`
+    /// elsewhere.
+    pub purity: Option<Vec<f64>>,
     /// The kept natural modes on the FE DOFs (for expanding flutter modes).
     pub phi: Mat<f64>,
 }
@@ -161,12 +165,12 @@ impl ModalBasis {
         let mut other_harmonics = Vec::new();
         let family = model
             .strip_harmonics()
-            .map(|(n, table)| (n, table.dominant_many(modes.vectors.as_ref())));
+            .map(|(n, table)| (n, table.dominant_and_share_many(modes.vectors.as_ref(), n)));
         for (i, &w2) in modes.omega2.iter().enumerate() {
             let col = || -> Vec<f64> { modes.vectors.col(i).iter().copied().collect() };
             if let Some((n, family)) = &family
                 && w2 >= 1e-7 * wmax
-                && family[i] != *n
+                && family[i].0 != *n
             {
                 other_harmonics.push(i);
                 continue;
@@ -193,6 +197,12 @@ impl ModalBasis {
                 "large enough to keep at least 2 elastic modes",
             ));
         }
+        let purity = match &family {
+            Some((_, family)) if model.is_exact_strip() => {
+                Some(kept.iter().map(|&i| family[i].1).collect())
+            }
+            _ => None,
+        };
         let mut phi = Mat::from_fn(modes.vectors.nrows(), kept.len(), |r, c| {
             modes.vectors[(r, kept[c])]
         });
@@ -206,6 +216,7 @@ impl ModalBasis {
             kept,
             dropped,
             other_harmonics,
+            purity,
             phi,
         });
         let done: [OnceLock<Mat<f64>>; 4] = Default::default();

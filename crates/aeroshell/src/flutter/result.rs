@@ -124,6 +124,13 @@ pub struct FlutterInfo {
     pub eigen: EigenInfo,
     /// β_cr of the full-order system (no modal truncation), when requested.
     pub full_order_beta: Option<f64>,
+    /// On a strip exact for its wall ([`Model::is_exact_strip`]), with flutter: the
+    /// least share of harmonic n among the kept modes up to the higher of β_cr's pair
+    /// (1 on a fine circumferential mesh). Below 1 it measures aliasing of the θ mesh: a
+    /// near-degenerate mode of another harmonic (7n on a 2-element quarter strip) leaks
+    /// into an n-wave mode whose frequency is converged to 5 digits while its shape,
+    /// and so K̄a, is not (a 60° cone at n = 2: share 0.985, β_cr 3 % low).
+    pub circumferential_purity: Option<f64>,
     /// Why the mode-count loop stopped short of convergence before its limit: the
     /// next, larger basis of natural modes could not be computed.
     pub basis_error: Option<String>,
@@ -427,6 +434,13 @@ pub(super) fn finish(
         (Some(c), true) => super::full_order::full_order_beta(model, flow, c.beta_onset)?,
         _ => None,
     };
+    let circumferential_purity = match (&red.modes.purity, &first) {
+        (Some(p), Some(c)) => p[..=c.modes0.0.max(c.modes0.1)]
+            .iter()
+            .copied()
+            .reduce(f64::min),
+        _ => None,
+    };
     Ok(FlutterResult {
         beta_cr: first.as_ref().map(|c| c.beta_onset),
         omega_cr: first.as_ref().map(|c| c.omega),
@@ -453,6 +467,7 @@ pub(super) fn finish(
             other_harmonic_modes: red.modes.other_harmonics.clone(),
             eigen: einfo,
             full_order_beta,
+            circumferential_purity,
             basis_error: None,
         },
     })
