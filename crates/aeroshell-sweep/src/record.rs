@@ -202,6 +202,12 @@ impl PointRecord {
         out
     }
 
+    /// False when the mode-count loop or the mesh check of this point did not converge
+    /// (`mode_count_converged` or `mesh_converged` false); true otherwise.
+    pub fn is_converged(&self) -> bool {
+        self.mode_count_converged != Some(false) && self.mesh_converged != Some(false)
+    }
+
     /// A named scalar result (`beta_cr`, `beta_star_cr`, `lambda_cr`, `omega_cr_rad_s`,
     /// `omega_star_cr`, `frequency_K`, `frequency_star_K`), when the point was solved
     /// (status `ok`) and the value is finite.

@@ -89,9 +89,21 @@ pub fn summary(out: &RunOutput) -> String {
         } else {
             format!(" at {}", c.params.label())
         };
+        // An unconverged minimum is named so, with the least converged one beside it.
+        let conv = match c.converged {
+            Some(false) => format!(
+                "; not converged, least converged: {} = {}, {}",
+                c.over,
+                c.converged_value
+                    .as_ref()
+                    .map_or("-".into(), |p| p.display()),
+                num(c.converged_minimum)
+            ),
+            _ => String::new(),
+        };
         let _ = writeln!(
             s,
-            "min {}{at}: {} = {} (point {}, {} = {})",
+            "min {}{at}: {} = {} (point {}, {} = {}{conv})",
             c.quantity,
             c.over,
             c.value.as_ref().map_or("-".into(), |p| p.display()),

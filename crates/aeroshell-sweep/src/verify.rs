@@ -202,9 +202,13 @@ mod tests {
             params: Params::default(),
             quantity: "beta_cr".into(),
             over: "n".into(),
-            value: Some(n10),
+            value: Some(n10.clone()),
             index: Some(1),
             minimum: Some(7.0),
+            converged: Some(true),
+            converged_value: Some(n10),
+            converged_index: Some(1),
+            converged_minimum: Some(7.0),
             points: vec![0, 1],
         };
         let out = output(points, vec![c]);
