@@ -161,7 +161,7 @@ def test_aliased_strip_is_checked_around_the_circumference() -> None:
     assert [(h["nx"], h["ny"]) for h in p["mesh_history"]] == [(20, 4), (20, 6), (20, 10)]
     assert p["mesh_converged"] is True and p["circumferential_purity"] > 0.9999
     coarse = ae.Case.from_dict(d).model().flutter()
-    assert coarse.circumferential_purity is not None and coarse.circumferential_purity < 0.999
+    assert coarse.circumferential_purity is not None and coarse.circumferential_purity < 0.99999
     assert coarse.beta_cr is not None and coarse.beta_cr < 0.98 * p["beta_cr"]
     fine = copy.deepcopy(d)
     fine["mesh"] = {"nx": 20, "ny": 6}

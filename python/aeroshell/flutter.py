@@ -100,7 +100,7 @@ class FlutterResult:
     ``beta_star_cr`` = β a³/(E2 h³), ``omega_star_cr`` = ω a² √(ρh/(E2 h³)).
     ``circumferential_purity``: on a strip exact for its wall (cyclic, or symmetric
     without bending–twisting coupling), the least share of harmonic n among the modes up
-    to β_cr's pair; below 0.999 the strip's θ mesh is too coarse (raise ``ny``).
+    to β_cr's pair; below 0.99999 the strip's θ mesh is too coarse (raise ``ny``).
     """
 
     beta_cr: float | None

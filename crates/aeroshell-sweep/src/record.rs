@@ -69,7 +69,7 @@ pub struct PointRecord {
     pub mesh_history: Option<Vec<MeshStepRecord>>,
     /// On a strip exact for its wall (cyclic, or symmetric without bending–twisting
     /// coupling), with flutter: the least share of harmonic n among the kept modes up
-    /// to β_cr's pair (1 on a fine circumferential mesh; below 0.999 the mesh check
+    /// to β_cr's pair (1 on a fine circumferential mesh; below 0.99999 the mesh check
     /// refines ny). Null elsewhere.
     pub circumferential_purity: Option<f64>,
     /// The β search limit.

@@ -289,7 +289,7 @@ const MESH_REFINEMENTS: usize = 3;
 const MESH_MAX_ELEMENTS: usize = 4096;
 /// Least share of harmonic n in the modes of β_cr on an exact strip below which the
 /// check refines the circumferential mesh (`FlutterInfo::circumferential_purity`).
-const PURITY_MIN: f64 = 0.999;
+const PURITY_MIN: f64 = 0.99999;
 
 /// The mesh-convergence check. A weak coalescence (strength below the strong threshold)
 /// opens where two modes' small frequency gap says, and the mesh error of that gap is
@@ -309,9 +309,16 @@ const PURITY_MIN: f64 = 0.999;
 /// when its modes up to β_cr's pair are not pure harmonics of n (share below
 /// [`PURITY_MIN`]): a mode of another harmonic near-degenerate with an n-wave mode
 /// leaks into it on a coarse θ mesh (a 60° [0/90/0] cone at n = 2 on the 2-element
-/// quarter strip: share 0.985, its strong β_cr 3 % low, frequencies right to 5 digits).
-/// Such points have ny refined by 1.5 at each step (rounded up to even, so that a
+/// quarter strip: share 0.985, its strong β_cr 3 % low, frequencies right to 5 digits;
+/// a 15° one: 0.99957, −5 % against Ritz; fine meshes: 1 − 1e-7).
+/// Such points (and a point checked along the generator once a finer mesh's modes are
+/// aliased) have ny refined by 1.5 at each step (rounded up to even, so that a
 /// quarter strip stays one), until the same agreement.
+///
+/// A point whose mode-count loop did not converge is checked as a weak one: the basis
+/// missed something, and a finer mesh can show it (a 15° [0/90/0] cone at n = 5: a
+/// strong pair 6–8 at 100 modes, unconverged, +8 % against Ritz; on 30 and 45 axial
+/// elements a weak pair 29–30 comes first, converged in the mode count, within 0.5 %).
 fn converge_mesh(
     points: &[&Point],
     setups: &[PointSetup],
@@ -321,19 +328,22 @@ fn converge_mesh(
     detail: &(dyn Fn(usize) -> bool + Sync),
 ) {
     let solved = |o: &Outcome| o.record.status == "ok" && o.record.beta_cr.is_some();
+    // Weak, or a mode-count loop that did not settle: both checked as weak ones.
     let weak: Vec<bool> = outcomes
-        .iter()
-        .map(|o| solved(o) && o.record.strength.is_some_and(|s| s < strong))
-        .collect();
-    let impure: Vec<bool> = outcomes
         .iter()
         .map(|o| {
             solved(o)
-                && o.record
-                    .circumferential_purity
-                    .is_some_and(|p| p < PURITY_MIN)
+                && (o.record.strength.is_some_and(|s| s < strong)
+                    || o.record.mode_count_converged == Some(false))
         })
         .collect();
+    let aliased = |o: &Outcome| {
+        solved(o)
+            && o.record
+                .circumferential_purity
+                .is_some_and(|p| p < PURITY_MIN)
+    };
+    let mut impure: Vec<bool> = outcomes.iter().map(aliased).collect();
     let checked: Vec<usize> = (0..points.len())
         .filter(|&k| weak[k] || impure[k])
         .collect();
@@ -400,6 +410,8 @@ fn converge_mesh(
                 continue;
             }
             history[k].push(step(&o));
+            // A finer generator mesh can bring in aliased modes: ny follows from then on.
+            impure[k] |= aliased(&o);
             // Converged: the last change within the tolerance and no larger than the one
             // before it (three meshes at least: two can agree by a crossing of a
             // non-monotone history — a clamped–SS [45/−45]s plate at ψ = 60°: 8², 12²

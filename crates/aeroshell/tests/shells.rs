@@ -546,16 +546,16 @@ fn quarter_wave_strip_of_a_mirror_symmetric_wall_equals_the_cyclic_strip() {
 }
 
 /// T300 (E1 = 181, E2 = 10.3, G12 = 7.17 GPa, ν12 = 0.28, ρ = 1600 kg/m³) [0/90/0] wall,
-/// h = 1.5 mm, and a 60° cone (generator 0.3 m, small-end radius 0.15 m) at n = 2 as a
-/// symmetric strip of `ny` elements (a quarter-wave strip of ny/2) and 20 along the
-/// generator.
-fn wide_cone(x0: EdgeCondition, x1: EdgeCondition, ny: usize) -> Model {
+/// h = 1.5 mm, and a cone of semi-vertex angle `alpha` (generator 0.3 m, small-end
+/// radius 0.15 m) at n = 2 as a symmetric strip of `ny` elements (a quarter-wave strip
+/// of ny/2) and 20 along the generator.
+fn t300_cone(alpha: f64, x0: EdgeCondition, x1: EdgeCondition, ny: usize) -> Model {
     let t300 = aeroshell::laminate::Material::new(181e9, 10.3e9, 7.17e9, 0.28, 1600.0).unwrap();
     Model::new(
         Geometry::Cone {
             length: 0.3,
             radius: 0.15,
-            semi_vertex_deg: 60.0,
+            semi_vertex_deg: alpha,
         },
         Laminate::from_angles(t300, &[0.0, 90.0, 0.0], 0.0015).unwrap(),
         Boundary {
@@ -574,15 +574,16 @@ fn wide_cone(x0: EdgeCondition, x1: EdgeCondition, ny: usize) -> Model {
 }
 
 /// The circumferential purity (`FlutterInfo::circumferential_purity`) measures the θ
-/// mesh: on the default 2-element quarter strip of a 60° [0/90/0] cone at n = 2, modes of
-/// harmonics 6n–7n near-degenerate with 2-wave modes leak into them (share 0.997 with both
-/// ends simply supported, 0.9989 clamped, 0.985 clamped–SS), and β_cr is off against the
-/// Ritz solution along the generator (exact cos nθ, 28 terms, converged to 1e-9) by
-/// +9 % (SS: another pair comes first) and +0.4 % (clamped) though every frequency is
-/// right to 5 digits. From 3 elements on the quarter wave the share is > 0.99999 and
-/// β_cr within 0.3 % of Ritz (measured 0.1 % SS, 0.02 % clamped: the 20 elements
-/// along the generator). Off exact strips there is no purity: a plate, and a symmetric
-/// strip of an angle-ply wall, whose modes mix harmonics whatever the mesh.
+/// mesh: on the default 2-element quarter strip of [0/90/0] cones at n = 2, modes of
+/// harmonics 6n–7n near-degenerate with 2-wave modes leak into them, and β_cr is off
+/// against the Ritz solution along the generator (exact cos nθ, 28 terms, converged to
+/// 1e-9) though every frequency is right to 5 digits: 60°, SS ends: share 0.9971, +9.3 %
+/// (another pair comes first); clamped: 0.9989, +0.4 %; 15°, SS: 0.99957, −5.1 %;
+/// clamped: 0.99991, +1.9 % — so the mesh check's bar is 0.99999. From 3 elements on
+/// the quarter wave the share is above it and β_cr within 0.3 % of Ritz (measured
+/// ≤ 0.12 %: the 20 elements along the generator). Off exact strips there is no
+/// purity: a plate, and a symmetric strip of an angle-ply wall, whose modes mix
+/// harmonics whatever the mesh.
 #[test]
 fn circumferential_purity_flags_an_aliased_strip_and_refining_ny_meets_ritz() {
     use EdgeCondition::{Clamped, SimplySupported};
@@ -595,32 +596,43 @@ fn circumferential_purity_flags_an_aliased_strip_and_refining_ny_meets_ritz() {
         &[0.0, 90.0, 0.0],
         0.0015,
     );
-    for (edge, clamped, coarse_error) in [(SimplySupported, false, 0.05), (Clamped, true, 2e-3)] {
-        let geom = ShellGeom {
-            length: 0.3,
-            r1: 0.15,
-            semi_vertex_deg: 60.0,
-            clamped,
-        };
-        let (ritz, _) = shell_flutter_beta(&wall, &geom, 2, 28);
-        for ny in [4, 6, 8] {
-            let m = wide_cone(edge, edge, ny);
-            assert!(m.is_exact_strip() && m.is_quarter_strip());
-            let r = m
-                .flutter(&Flow::default(), &FlutterOptions::default())
-                .unwrap();
-            let (beta, purity) = (r.beta_cr.unwrap(), r.info.circumferential_purity.unwrap());
-            println!("{edge:?} ny = {ny}: β_cr {beta:.6e} (Ritz {ritz:.6e}), purity {purity:.8}");
-            assert!(r.info.converged, "{edge:?} ny = {ny}: {:?}", r.info.history);
-            if ny == 4 {
-                assert!(purity < 0.999, "{edge:?}: {purity}");
-                assert!(rel(beta, ritz) > coarse_error, "{edge:?}: {beta} vs {ritz}");
-            } else {
-                assert!(purity > 0.99999, "{edge:?} ny = {ny}: {purity}");
-                assert!(
-                    rel(beta, ritz) < 3e-3,
-                    "{edge:?} ny = {ny}: {beta} vs {ritz}"
+    for alpha in [60.0, 15.0] {
+        for (edge, clamped) in [(SimplySupported, false), (Clamped, true)] {
+            let geom = ShellGeom {
+                length: 0.3,
+                r1: 0.15,
+                semi_vertex_deg: alpha,
+                clamped,
+            };
+            let (ritz, _) = shell_flutter_beta(&wall, &geom, 2, 28);
+            for ny in [4, 6, 8] {
+                let m = t300_cone(alpha, edge, edge, ny);
+                assert!(m.is_exact_strip() && m.is_quarter_strip());
+                let r = m
+                    .flutter(&Flow::default(), &FlutterOptions::default())
+                    .unwrap();
+                let (beta, purity) = (r.beta_cr.unwrap(), r.info.circumferential_purity.unwrap());
+                println!(
+                    "{alpha}° {edge:?} ny = {ny}: β_cr {beta:.6e} (Ritz {ritz:.6e}), purity {purity:.8}"
                 );
+                assert!(
+                    r.info.converged,
+                    "{alpha}° {edge:?} ny = {ny}: {:?}",
+                    r.info.history
+                );
+                if ny == 4 {
+                    assert!(purity < 0.99999, "{alpha}° {edge:?}: {purity}");
+                    assert!(
+                        rel(beta, ritz) > 3e-3,
+                        "{alpha}° {edge:?}: {beta} vs {ritz}"
+                    );
+                } else {
+                    assert!(purity > 0.99999, "{alpha}° {edge:?} ny = {ny}: {purity}");
+                    assert!(
+                        rel(beta, ritz) < 3e-3,
+                        "{alpha}° {edge:?} ny = {ny}: {beta} vs {ritz}"
+                    );
+                }
             }
         }
     }
@@ -651,11 +663,11 @@ fn circumferential_purity_flags_an_aliased_strip_and_refining_ny_meets_ritz() {
 #[test]
 fn a_crowded_strip_basis_grows_until_its_loop_converges() {
     use EdgeCondition::{Clamped, SimplySupported};
-    let fine = wide_cone(Clamped, SimplySupported, 16);
+    let fine = t300_cone(60.0, Clamped, SimplySupported, 16);
     let r = fine
         .flutter(&Flow::default(), &FlutterOptions::default())
         .unwrap();
-    let coarse = wide_cone(Clamped, SimplySupported, 8)
+    let coarse = t300_cone(60.0, Clamped, SimplySupported, 8)
         .flutter(&Flow::default(), &FlutterOptions::default())
         .unwrap();
     println!(
@@ -677,4 +689,105 @@ fn a_crowded_strip_basis_grows_until_its_loop_converges() {
     );
     let (b, c) = (r.beta_cr.unwrap(), coarse.beta_cr.unwrap());
     assert!(rel(b, c) < 1e-3, "{b} vs {c}");
+}
+
+/// Survey (slow, `--ignored`): [0/90/0] T300 and aluminium cones, h = 1.5 mm, generator
+/// 0.3 m, small-end radius 0.15 m, semi-vertex 0–75°, SS and clamped ends, n = 1, 2, 3,
+/// 5, 8, against the Ritz solution along the generator (28 terms). Every point that the
+/// case runner's mesh check would leave alone on the default strip (strong β_cr, purity
+/// ≥ 0.99999, mode-count loop converged) is within 0.5 % of Ritz (measured: 63 of 120
+/// points, all within 0.05 %); the others are the check's.
+///   cargo test --release -p aeroshell --test main cone_survey -- --ignored --nocapture
+#[test]
+#[ignore]
+fn cone_survey_against_ritz() {
+    use EdgeCondition::{Clamped, SimplySupported};
+    let t300 = aeroshell::laminate::Material::new(181e9, 10.3e9, 7.17e9, 0.28, 1600.0).unwrap();
+    let aluminium = aeroshell::laminate::Material::isotropic(70e9, 0.3, 2700.0).unwrap();
+    let walls = [
+        (
+            t300,
+            vec![0.0, 90.0, 0.0],
+            Wall::from_plies(
+                181e9,
+                10.3e9,
+                7.17e9,
+                0.28,
+                1600.0,
+                &[0.0, 90.0, 0.0],
+                0.0015,
+            ),
+        ),
+        (
+            aluminium,
+            vec![0.0],
+            Wall::isotropic(70e9, 0.3, 2700.0, 0.0015),
+        ),
+    ];
+    let (mut left, mut total, mut worst) = (0, 0, 0.0f64);
+    for (mat, angles, wall) in &walls {
+        for alpha in [0.0, 15.0, 30.0, 45.0, 60.0, 75.0] {
+            for (edge, clamped) in [(SimplySupported, false), (Clamped, true)] {
+                for n in [1usize, 2, 3, 5, 8] {
+                    let geom = ShellGeom {
+                        length: 0.3,
+                        r1: 0.15,
+                        semi_vertex_deg: alpha,
+                        clamped,
+                    };
+                    let Some(c) = super::reference::ritz_shell::shell_flutter(wall, &geom, n, 28)
+                    else {
+                        continue;
+                    };
+                    let m = Model::new(
+                        Geometry::Cone {
+                            length: 0.3,
+                            radius: 0.15,
+                            semi_vertex_deg: alpha,
+                        },
+                        Laminate::from_angles(*mat, angles, 0.0015).unwrap(),
+                        Boundary {
+                            x0: edge,
+                            x1: edge,
+                            ..Boundary::all(EdgeCondition::Free)
+                        },
+                        ModelOptions {
+                            n: Some(n),
+                            ..Default::default()
+                        },
+                    )
+                    .unwrap();
+                    let r = m
+                        .flutter(&Flow::default(), &FlutterOptions::default())
+                        .unwrap();
+                    total += 1;
+                    let alone = r.strength.is_some_and(|s| s >= 0.01)
+                        && r.info.circumferential_purity.is_some_and(|p| p >= 0.99999)
+                        && r.info.converged;
+                    let err = rel(r.beta_cr.unwrap_or(f64::NAN), c.beta);
+                    println!(
+                        "{angles:?} {alpha}° {edge:?} n = {n}: Ritz {:.5e}, FE {:?} ({:+.3} %), left alone {alone}",
+                        c.beta,
+                        r.beta_cr,
+                        100.0 * err
+                    );
+                    if alone {
+                        left += 1;
+                        worst = worst.max(err);
+                        assert!(
+                            err < 5e-3,
+                            "{angles:?} {alpha}° {edge:?} n = {n}: {:?} vs {}",
+                            r.beta_cr,
+                            c.beta
+                        );
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "{left} of {total} points left alone, worst {:.3} %",
+        100.0 * worst
+    );
+    assert!(left >= total / 3, "{left} of {total}");
 }

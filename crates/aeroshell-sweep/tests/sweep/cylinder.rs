@@ -65,7 +65,7 @@ fn a_failing_point_reports_its_error_and_the_sweep_goes_on() {
 /// The mesh check on a strip (along the generator): a simply supported 20° aluminium
 /// cone at n = 3 has a weak β_cr (modes 20–21, strength 2.6e-4) 45 % low on the default
 /// 20 × 4 strip, which made n = 3 the false minimum of its n-scan; refined, it settles
-/// within 0.5 % of a 90-element strip.
+/// within 0.5 % of a 90 × 10 strip.
 #[test]
 fn a_weak_strip_coalescence_is_checked_along_the_generator() {
     let cone = |mesh: &str| {
@@ -105,10 +105,12 @@ n = 3
     let checked = run(cone(""));
     let history = checked.mesh_history.clone().unwrap();
     assert_eq!((history[0].nx, history[0].ny), (20, 4), "{history:?}");
-    assert!(history.iter().all(|s| s.ny == 4), "{history:?}");
+    // Along the generator at every step; around it too, as the modes of the weak pair
+    // are not pure harmonics of 3 on the default strip (share < 0.99999).
+    assert!(history.windows(2).all(|w| w[1].nx > w[0].nx), "{history:?}");
     assert_eq!(checked.mesh_converged, Some(true), "{history:?}");
     let default = history[0].beta_cr.unwrap();
-    let fine = run(cone("[mesh]\nnx = 90\nny = 4\n"));
+    let fine = run(cone("[mesh]\nnx = 90\nny = 10\n"));
     assert_eq!(fine.mesh_history, None);
     let (b, f) = (checked.beta_cr.unwrap(), fine.beta_cr.unwrap());
     assert!((b / f - 1.0).abs() <= 5e-3, "{b} vs {f}");
@@ -184,4 +186,59 @@ n = 2
     assert!((c / f - 1.0).abs() <= 5e-3, "cyclic {c} vs {f}");
     let default = history[0].beta_cr.unwrap();
     assert!(default < 0.98 * f, "{default} vs {f}");
+}
+
+/// A point whose mode-count loop does not converge is checked as a weak one: a simply
+/// supported 15° [0/90/0] T300 cone at n = 5 has on the default strip a strong pair
+/// (modes 6–8) at 100 modes, its loop unconverged, 8 % above the Ritz solution along
+/// the generator (2.3817e7, `shells::` reference of the core crate); on finer meshes a
+/// weak pair opens first with a converged loop, and the check settles within 0.5 % of
+/// a 90 × 12 strip (and so of Ritz).
+#[test]
+fn an_unconverged_mode_count_is_checked_on_finer_meshes() {
+    let cone = |extra: &str| {
+        format!(
+            r#"
+title = "15 deg [0/90/0] cone, n = 5"
+[materials.t300]
+e1 = 181e9
+e2 = 10.3e9
+g12 = 7.17e9
+nu12 = 0.28
+rho = 1600.0
+[laminate]
+material = "t300"
+layup = "[0/90/0]"
+thickness = 0.0015
+[geometry]
+kind = "cone"
+length = 0.3
+radius = 0.15
+semi_vertex_deg = 15.0
+[boundary]
+edges = "simply_supported"
+[aero]
+[shell]
+n = 5
+{extra}
+"#
+        )
+    };
+    let run = |src: String| {
+        run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default())
+            .unwrap()
+            .points[0]
+            .clone()
+    };
+    let checked = run(cone(""));
+    let history = checked.mesh_history.clone().unwrap();
+    assert_eq!((history[0].nx, history[0].ny), (20, 4), "{history:?}");
+    assert_eq!(checked.mesh_converged, Some(true), "{history:?}");
+    assert_eq!(checked.mode_count_converged, Some(true), "{checked:?}");
+    let fine = run(cone("[mesh]\nnx = 90\nny = 12\n"));
+    assert_eq!(fine.mesh_history, None);
+    let (b, f) = (checked.beta_cr.unwrap(), fine.beta_cr.unwrap());
+    assert!((b / f - 1.0).abs() <= 5e-3, "{b} vs {f}");
+    let default = history[0].beta_cr.unwrap();
+    assert!(default > 1.05 * f, "{default} vs {f}");
 }
