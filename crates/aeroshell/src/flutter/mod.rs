@@ -307,9 +307,9 @@ pub struct FlutterBases<'m> {
 const STRIP_SIZE: usize = 0;
 /// Strip bases beyond 2 × `max_modes` at most.
 const STRIP_EXTENSIONS: usize = 3;
-/// A strip basis holds at most this many × `max_modes` modes (the cost: Fig. 8's 250
-/// points 26 s → 51 s on 2 threads when its 47 unconverged points could climb to 120
-/// kept modes from up to 480).
+/// A strip basis holds at most this many × `max_modes` modes (the cost of the growth:
+/// Fig. 8's 250 points 26 s → 45 s on 2 threads, mesh check off; 38 of its 47
+/// mode-count-unconverged points converge).
 const STRIP_MAX_FACTOR: usize = 4;
 
 /// Largest residual of a basis whose modes the next basis is built on (deflated
