@@ -545,32 +545,55 @@ fn quarter_wave_strip_of_a_mirror_symmetric_wall_equals_the_cyclic_strip() {
     }
 }
 
-/// T300 (E1 = 181, E2 = 10.3, G12 = 7.17 GPa, ν12 = 0.28, ρ = 1600 kg/m³) [0/90/0] wall,
-/// h = 1.5 mm, and a cone of semi-vertex angle `alpha` (generator 0.3 m, small-end
-/// radius 0.15 m) at n = 2 as a symmetric strip of `ny` elements (a quarter-wave strip
-/// of ny/2) and 20 along the generator.
-fn t300_cone(alpha: f64, x0: EdgeCondition, x1: EdgeCondition, ny: usize) -> Model {
-    let t300 = aeroshell::laminate::Material::new(181e9, 10.3e9, 7.17e9, 0.28, 1600.0).unwrap();
+/// T300 (E1 = 181, E2 = 10.3, G12 = 7.17 GPa, ν12 = 0.28, ρ = 1600 kg/m³).
+fn t300() -> aeroshell::laminate::Material {
+    aeroshell::laminate::Material::new(181e9, 10.3e9, 7.17e9, 0.28, 1600.0).unwrap()
+}
+
+/// A cone of semi-vertex angle `alpha` (generator 0.3 m, small-end radius 0.15 m) with a
+/// `material` wall of plies at `angles`, h = 1.5 mm, at `n` waves as the default
+/// symmetric strip with `ny` elements around (a quarter-wave strip of ny/2 for a
+/// mirror-symmetric wall) and `nx` along the generator (`None`: the defaults).
+fn cone_strip(
+    material: aeroshell::laminate::Material,
+    angles: &[f64],
+    alpha: f64,
+    (x0, x1): (EdgeCondition, EdgeCondition),
+    n: usize,
+    (nx, ny): (Option<usize>, Option<usize>),
+) -> Model {
     Model::new(
         Geometry::Cone {
             length: 0.3,
             radius: 0.15,
             semi_vertex_deg: alpha,
         },
-        Laminate::from_angles(t300, &[0.0, 90.0, 0.0], 0.0015).unwrap(),
+        Laminate::from_angles(material, angles, 0.0015).unwrap(),
         Boundary {
             x0,
             x1,
             ..Boundary::all(EdgeCondition::Free)
         },
         ModelOptions {
-            n: Some(2),
-            nx: Some(20),
-            ny: Some(ny),
+            n: Some(n),
+            nx,
+            ny,
             ..Default::default()
         },
     )
     .unwrap()
+}
+
+/// The [0/90/0] T300 cone at n = 2 with 20 elements along the generator and `ny` around.
+fn t300_cone(alpha: f64, x0: EdgeCondition, x1: EdgeCondition, ny: usize) -> Model {
+    cone_strip(
+        t300(),
+        &[0.0, 90.0, 0.0],
+        alpha,
+        (x0, x1),
+        2,
+        (Some(20), Some(ny)),
+    )
 }
 
 /// The circumferential purity (`FlutterInfo::circumferential_purity`) measures the θ
@@ -702,11 +725,10 @@ fn a_crowded_strip_basis_grows_until_its_loop_converges() {
 #[ignore]
 fn cone_survey_against_ritz() {
     use EdgeCondition::{Clamped, SimplySupported};
-    let t300 = aeroshell::laminate::Material::new(181e9, 10.3e9, 7.17e9, 0.28, 1600.0).unwrap();
     let aluminium = aeroshell::laminate::Material::isotropic(70e9, 0.3, 2700.0).unwrap();
     let walls = [
         (
-            t300,
+            t300(),
             vec![0.0, 90.0, 0.0],
             Wall::from_plies(
                 181e9,
@@ -739,24 +761,7 @@ fn cone_survey_against_ritz() {
                     else {
                         continue;
                     };
-                    let m = Model::new(
-                        Geometry::Cone {
-                            length: 0.3,
-                            radius: 0.15,
-                            semi_vertex_deg: alpha,
-                        },
-                        Laminate::from_angles(*mat, angles, 0.0015).unwrap(),
-                        Boundary {
-                            x0: edge,
-                            x1: edge,
-                            ..Boundary::all(EdgeCondition::Free)
-                        },
-                        ModelOptions {
-                            n: Some(n),
-                            ..Default::default()
-                        },
-                    )
-                    .unwrap();
+                    let m = cone_strip(*mat, angles, alpha, (edge, edge), n, (None, None));
                     let r = m
                         .flutter(&Flow::default(), &FlutterOptions::default())
                         .unwrap();

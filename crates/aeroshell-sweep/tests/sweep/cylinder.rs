@@ -1,6 +1,6 @@
 //! Shells of revolution: `minimize` over n, and a failing point inside a sweep.
 
-use super::support::cylinder;
+use super::support::{cylinder, first_point, t300_cone};
 use aeroshell_sweep::{Case, RunOptions, run_case};
 
 #[test]
@@ -96,12 +96,7 @@ n = 3
 "#
         )
     };
-    let run = |src: String| {
-        run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default())
-            .unwrap()
-            .points[0]
-            .clone()
-    };
+    let run = |src: String| first_point(&src);
     let checked = run(cone(""));
     let history = checked.mesh_history.clone().unwrap();
     assert_eq!((history[0].nx, history[0].ny), (20, 4), "{history:?}");
@@ -128,40 +123,14 @@ n = 3
 #[test]
 fn an_aliased_strip_mode_is_checked_around_the_circumference() {
     let cone = |extra: &str| {
-        format!(
-            r#"
-title = "60 deg [0/90/0] cone, n = 2"
-[materials.t300]
-e1 = 181e9
-e2 = 10.3e9
-g12 = 7.17e9
-nu12 = 0.28
-rho = 1600.0
-[laminate]
-material = "t300"
-layup = "[0/90/0]"
-thickness = 0.0015
-[geometry]
-kind = "cone"
-length = 0.3
-radius = 0.15
-semi_vertex_deg = 60.0
-[boundary]
-x0 = "clamped"
-x1 = "simply_supported"
-[aero]
-[shell]
-n = 2
-{extra}
-"#
+        t300_cone(
+            60.0,
+            "x0 = \"clamped\"\nx1 = \"simply_supported\"",
+            2,
+            extra,
         )
     };
-    let run = |src: String| {
-        run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default())
-            .unwrap()
-            .points[0]
-            .clone()
-    };
+    let run = |src: String| first_point(&src);
     let checked = run(cone(""));
     let history = checked.mesh_history.clone().unwrap();
     let meshes: Vec<_> = history.iter().map(|s| (s.nx, s.ny)).collect();
@@ -196,40 +165,8 @@ n = 2
 /// a 90 × 12 strip (and so of Ritz).
 #[test]
 fn an_unconverged_mode_count_is_checked_on_finer_meshes() {
-    let cone = |extra: &str| {
-        format!(
-            r#"
-title = "15 deg [0/90/0] cone, n = 5"
-[materials.t300]
-e1 = 181e9
-e2 = 10.3e9
-g12 = 7.17e9
-nu12 = 0.28
-rho = 1600.0
-[laminate]
-material = "t300"
-layup = "[0/90/0]"
-thickness = 0.0015
-[geometry]
-kind = "cone"
-length = 0.3
-radius = 0.15
-semi_vertex_deg = 15.0
-[boundary]
-edges = "simply_supported"
-[aero]
-[shell]
-n = 5
-{extra}
-"#
-        )
-    };
-    let run = |src: String| {
-        run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default())
-            .unwrap()
-            .points[0]
-            .clone()
-    };
+    let cone = |extra: &str| t300_cone(15.0, "edges = \"simply_supported\"", 5, extra);
+    let run = |src: String| first_point(&src);
     let checked = run(cone(""));
     let history = checked.mesh_history.clone().unwrap();
     assert_eq!((history[0].nx, history[0].ny), (20, 4), "{history:?}");

@@ -1,7 +1,48 @@
 //! Tiny case files and a scratch directory per test.
 
+use aeroshell_sweep::{Case, PointRecord, RunOptions, run_case};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+
+/// The first point of the case `src`, run with the default options.
+pub fn first_point(src: &str) -> PointRecord {
+    run_case(&Case::from_toml_str(src).unwrap(), &RunOptions::default())
+        .unwrap()
+        .points[0]
+        .clone()
+}
+
+/// A [0/90/0] T300 cone (h = 1.5 mm, generator 0.3 m, small-end radius 0.15 m) of
+/// semi-vertex angle `alpha` at n waves; `boundary` is the body of its `[boundary]`
+/// table and `extra` is appended (`[mesh]`, or a key of `[shell]`).
+pub fn t300_cone(alpha: f64, boundary: &str, n: usize, extra: &str) -> String {
+    format!(
+        r#"
+title = "{alpha} deg [0/90/0] cone, n = {n}"
+[materials.t300]
+e1 = 181e9
+e2 = 10.3e9
+g12 = 7.17e9
+nu12 = 0.28
+rho = 1600.0
+[laminate]
+material = "t300"
+layup = "[0/90/0]"
+thickness = 0.0015
+[geometry]
+kind = "cone"
+length = 0.3
+radius = 0.15
+semi_vertex_deg = {alpha}
+[boundary]
+{boundary}
+[aero]
+[shell]
+n = {n}
+{extra}
+"#
+    )
+}
 
 /// An isotropic simply supported 10 × 10 plate on a 4 × 4 mesh with 12 modes
 /// (`tests/fixtures/isotropic_plate.toml`); `extra` is appended (e.g. a `[sweep]` table).
