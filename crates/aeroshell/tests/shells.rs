@@ -550,6 +550,19 @@ fn t300() -> aeroshell::laminate::Material {
     aeroshell::laminate::Material::new(181e9, 10.3e9, 7.17e9, 0.28, 1600.0).unwrap()
 }
 
+/// The Ritz reference's wall of [`t300_cone`]: [0/90/0] T300, h = 1.5 mm.
+fn t300_wall() -> Wall {
+    Wall::from_plies(
+        181e9,
+        10.3e9,
+        7.17e9,
+        0.28,
+        1600.0,
+        &[0.0, 90.0, 0.0],
+        0.0015,
+    )
+}
+
 /// A cone of semi-vertex angle `alpha` (generator 0.3 m, small-end radius 0.15 m) with a
 /// `material` wall of plies at `angles`, h = 1.5 mm, at `n` waves as the default
 /// symmetric strip with `ny` elements around (a quarter-wave strip of ny/2 for a
@@ -610,15 +623,7 @@ fn t300_cone(alpha: f64, x0: EdgeCondition, x1: EdgeCondition, ny: usize) -> Mod
 #[test]
 fn circumferential_purity_flags_an_aliased_strip_and_refining_ny_meets_ritz() {
     use EdgeCondition::{Clamped, SimplySupported};
-    let wall = Wall::from_plies(
-        181e9,
-        10.3e9,
-        7.17e9,
-        0.28,
-        1600.0,
-        &[0.0, 90.0, 0.0],
-        0.0015,
-    );
+    let wall = t300_wall();
     for alpha in [60.0, 15.0] {
         for (edge, clamped) in [(SimplySupported, false), (Clamped, true)] {
             let geom = ShellGeom {
@@ -727,19 +732,7 @@ fn cone_survey_against_ritz() {
     use EdgeCondition::{Clamped, SimplySupported};
     let aluminium = aeroshell::laminate::Material::isotropic(70e9, 0.3, 2700.0).unwrap();
     let walls = [
-        (
-            t300(),
-            vec![0.0, 90.0, 0.0],
-            Wall::from_plies(
-                181e9,
-                10.3e9,
-                7.17e9,
-                0.28,
-                1600.0,
-                &[0.0, 90.0, 0.0],
-                0.0015,
-            ),
-        ),
+        (t300(), vec![0.0, 90.0, 0.0], t300_wall()),
         (
             aluminium,
             vec![0.0],
