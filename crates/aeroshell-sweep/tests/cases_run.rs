@@ -1,6 +1,8 @@
 //! Runs every case in `cases/`: a case with an `[expected]` table runs whole and its
-//! checks must pass (seed Table 2, Table 4, Figs. 6 and 7); every other case runs its
-//! first sweep point (quick settings) and must give a finite flutter boundary.
+//! checks must pass (seed Table 2, Table 4, Table 5, Figs. 6 and 7), mesh check and all;
+//! every other case runs its first sweep point with quick settings (its own mesh, no
+//! mesh-convergence check: that check has its own tests in `tests/sweep/`) and must give
+//! a finite flutter boundary.
 
 use aeroshell_sweep::verify::check;
 use aeroshell_sweep::{RunOptions, load_case, plan, run_case};
@@ -40,7 +42,8 @@ fn every_case_runs_and_expected_values_hold() {
                 }
             }
         } else {
-            let first = plan(&case).unwrap().into_iter().next().unwrap();
+            let mut first = plan(&case).unwrap().into_iter().next().unwrap();
+            first.case.mesh.converge = Some(false);
             let out = run_case(&first.case, &opts).unwrap_or_else(|e| panic!("{name}: {e}"));
             let p = &out.points[0];
             println!(
