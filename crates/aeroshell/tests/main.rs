@@ -7,6 +7,7 @@ mod laminate;
 mod panels;
 mod plates;
 mod properties;
-mod reference;
+/// The independent solutions the tests compare with (`crates/aeroshell-reference`).
+use aeroshell_reference as reference;
 mod shells;
 mod support;
