@@ -44,10 +44,14 @@ pub fn navier_flutter(wall: &Wall, a: f64, b: f64, n: usize, terms: usize) -> f6
             0.0
         }
     });
-    ModalFlutter { omega2, kabar }
-        .coalescence(wall.d[0][0] / a.powi(3))
-        .expect("a sine series in flow coalesces")
-        .beta
+    ModalFlutter {
+        omega2,
+        kabar,
+        ignore_above: f64::INFINITY,
+    }
+    .coalescence(wall.d[0][0] / a.powi(3))
+    .expect("a sine series in flow coalesces")
+    .beta
 }
 
 #[cfg(test)]

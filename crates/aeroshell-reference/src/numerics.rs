@@ -205,6 +205,9 @@ pub struct ModalFlutter {
     pub omega2: Vec<f64>,
     /// Φᵀ Ka Φ for β = 1 (retained modes).
     pub kabar: Mat<f64>,
+    /// Eigenvalues with Re λ at or above this are left out of every search (∞: none);
+    /// see [`ModalFlutter::coalescence_at_least`].
+    pub ignore_above: f64,
 }
 
 /// Result of a coalescence search.
@@ -230,7 +233,11 @@ impl ModalFlutter {
         };
         let t = ka * &phi;
         let kabar = phi.transpose() * &t;
-        Self { omega2: lam, kabar }
+        Self {
+            omega2: lam,
+            kabar,
+            ignore_above: f64::INFINITY,
+        }
     }
 
     /// Eigenvalues ω² (complex) of Λ + β K̄a.
@@ -239,7 +246,9 @@ impl ModalFlutter {
         let a = Mat::<f64>::from_fn(n, n, |i, j| {
             beta * self.kabar[(i, j)] + if i == j { self.omega2[i] } else { 0.0 }
         });
-        eigenvalues_seq(&a)
+        let mut e = eigenvalues_seq(&a);
+        e.retain(|z| z.re < self.ignore_above);
+        e
     }
 
     /// True if any eigenvalue at β has |Im| > COMPLEX_TOL · |λ|.
@@ -255,6 +264,7 @@ impl ModalFlutter {
         Self {
             omega2: self.omega2[..nm].to_vec(),
             kabar: self.kabar.submatrix(0, 0, nm, nm).to_owned(),
+            ignore_above: self.ignore_above,
         }
     }
 
@@ -345,6 +355,57 @@ impl ModalFlutter {
             return self.coalescence(beta_scale);
         }
         self.coalescence_from(lo, lo, 1e-3, 1e10 * beta_scale)
+    }
+
+    /// Growth rate over frequency, |Im √λ| / Re √λ, of the complex pair nearest the
+    /// coalescence just past its onset (1 % in β): the core's measure of a coalescence's
+    /// strength, computed here on the reference system.
+    pub fn strength(&self, c: &Coalescence) -> f64 {
+        let target = c.omega * c.omega;
+        self.eigs(1.01 * c.beta)
+            .into_iter()
+            .filter(|z| z.im.abs() > COMPLEX_TOL * z.norm())
+            .min_by(|x, y| (x.re - target).abs().total_cmp(&(y.re - target).abs()))
+            .map_or(0.0, |z| {
+                let r = z.sqrt();
+                if r.re > 0.0 { r.im.abs() / r.re } else { 0.0 }
+            })
+    }
+
+    /// The first coalescence of strength at least `min_strength` (the core's
+    /// `FlutterOptions::min_strength` leaves weaker ones out of β_cr) whose pair lies
+    /// below `omega2_trusted` (a truncated basis's top modes coalesce as artefacts: the
+    /// core's `trusted_fraction`; eigenvalues above it are left out of the search): as
+    /// [`ModalFlutter::coalescence_guided`], then past each weaker one, out of its
+    /// complex interval in steps of 0.1 % (`None` if it is still complex 20 % further
+    /// on), marching on to the next.
+    pub fn coalescence_at_least(
+        &self,
+        n_coarse: usize,
+        beta_scale: f64,
+        min_strength: f64,
+        omega2_trusted: f64,
+    ) -> Option<Coalescence> {
+        let this = Self {
+            omega2: self.omega2.clone(),
+            kabar: self.kabar.clone(),
+            ignore_above: omega2_trusted.min(self.ignore_above),
+        };
+        let mut c = this.coalescence_guided(n_coarse, beta_scale)?;
+        loop {
+            let strong = min_strength <= 0.0 || this.strength(&c) >= min_strength;
+            if strong && c.omega * c.omega < omega2_trusted {
+                return Some(c);
+            }
+            let mut b = c.beta * 1.001;
+            while this.is_complex(b) {
+                b *= 1.001;
+                if b > 1.2 * c.beta {
+                    return None;
+                }
+            }
+            c = this.coalescence_from(b, b, 1e-3, 1e10 * beta_scale)?;
+        }
     }
 
     /// Signed closeness of the coalescing pair near `center` (the real part of the pair once
@@ -515,7 +576,11 @@ mod tests {
                 4.0 * m * k / (m * m - k * k)
             }
         });
-        let sys = ModalFlutter { omega2, kabar };
+        let sys = ModalFlutter {
+            omega2,
+            kabar,
+            ignore_above: f64::INFINITY,
+        };
         let c = sys.coalescence(pi.powi(4)).unwrap();
         println!(
             "pinned panel, 16 sine modes: lambda_cr = {:.4}, pair {:?}",

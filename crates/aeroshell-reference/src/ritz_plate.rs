@@ -241,6 +241,23 @@ pub fn plate_flutter_modes(
     flow_angle_deg: f64,
     n_modes: Option<usize>,
 ) -> Option<Coalescence> {
+    plate_flutter_at_least(wall, a, b, clamped, p, flow_angle_deg, n_modes, 0.0, 1.0)
+}
+
+/// As [`plate_flutter_modes`], the first coalescence of strength at least `min_strength`
+/// between modes among the lowest `trusted_fraction` of those kept
+/// ([`ModalFlutter::coalescence_at_least`]; 0 and 1: of any strength, any modes).
+pub fn plate_flutter_at_least(
+    wall: &Wall,
+    a: f64,
+    b: f64,
+    clamped: bool,
+    p: usize,
+    flow_angle_deg: f64,
+    n_modes: Option<usize>,
+    min_strength: f64,
+    trusted_fraction: f64,
+) -> Option<Coalescence> {
     let r = PlateRitz::new(wall, a, b, clamped, p, flow_angle_deg);
     let classes = r.symmetry_classes(wall, flow_angle_deg);
     let mut systems: Vec<ModalFlutter> = classes
@@ -268,9 +285,11 @@ pub fn plate_flutter_modes(
     let psi = flow_angle_deg.to_radians();
     let len = a * psi.cos().abs() + b * psi.sin().abs();
     let beta_scale = wall.i0 * len * all_w2[0];
+    let trusted = (trusted_fraction * all_w2.len() as f64) as usize;
+    let omega2_trusted = all_w2.get(trusted).copied().unwrap_or(f64::INFINITY);
     let best = systems
         .iter()
-        .filter_map(|s| s.coalescence_guided(N_COARSE, beta_scale))
+        .filter_map(|s| s.coalescence_at_least(N_COARSE, beta_scale, min_strength, omega2_trusted))
         .min_by(|x, y| x.beta.total_cmp(&y.beta))?;
     let below = all_w2
         .iter()

@@ -1,0 +1,119 @@
+//! Rectangular plates against the Ritz solution for a general laminate
+//! (`aeroshell_reference::ritz_plate`: its lowest 90 modes, first coalescence of
+//! strength at least the core's `min_strength` among the lowest 2/3 of them, as β_cr
+//! leaves weaker ones and truncation artefacts out): 72 plates
+//! of the seed's boron–epoxy (Table 2: E1 = 31e6, E2 = 2.7e6, G12 = 0.75e6, ν12 = 0.28,
+//! ρ = 0.192e-3; a = 10 along x, h = 0.1), layups [(0/90)2]s, [(±45)2]s, [(±30)2]s and
+//! the unsymmetric [0/90] (B ≠ 0), widths b = 5, 10, 20, all edges simply supported or
+//! clamped, flow at ψ = 0, 30, 60° from x; each on its default mesh.
+
+use super::{Tally, run};
+use aeroshell::flutter::FlutterOptions;
+use aeroshell_reference::Wall;
+use aeroshell_reference::ritz_plate::plate_flutter_at_least;
+
+/// The seed's boron–epoxy.
+const E1: f64 = 31e6;
+const E2: f64 = 2.7e6;
+const G12: f64 = 0.75e6;
+const NU12: f64 = 0.28;
+const RHO: f64 = 0.192e-3;
+const A: f64 = 10.0;
+const H: f64 = 0.1;
+/// Flow angles of each plate's sweep.
+const PSI: [f64; 3] = [0.0, 30.0, 60.0];
+/// Ritz functions per direction and field. The full Ritz space coalesces spuriously among
+/// its poorly resolved top modes (`under_resolved_full_space_coalesces_spuriously`: a
+/// [0/90] square plate's first coalescence of strength ≥ 1e-4 at 253, 517, 253, 365 with
+/// 10, 14, 18, 22 terms), so the reference keeps the lowest `MODES` of 18² functions per
+/// field and, as the core, trusts the lowest 2/3 of them.
+const TERMS: usize = 18;
+/// Ritz modes kept (the core's mode-count loop converges on 27–90 for these plates).
+const MODES: usize = 90;
+
+/// Ply angles, bottom first.
+fn layups() -> [(&'static str, Vec<f64>); 4] {
+    [
+        (
+            "[(0/90)2]s",
+            vec![0.0, 90.0, 0.0, 90.0, 90.0, 0.0, 90.0, 0.0],
+        ),
+        (
+            "[(±45)2]s",
+            vec![45.0, -45.0, 45.0, -45.0, -45.0, 45.0, -45.0, 45.0],
+        ),
+        (
+            "[(±30)2]s",
+            vec![30.0, -30.0, 30.0, -30.0, -30.0, 30.0, -30.0, 30.0],
+        ),
+        ("[0/90]", vec![0.0, 90.0]),
+    ]
+}
+
+/// The case: the plate `b` wide of plies `angles` with `edges`, swept over the flow angles.
+fn case(angles: &[f64], b: f64, edges: &str) -> String {
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:.1}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    format!(
+        r#"
+title = "survey plate"
+[materials.boron]
+e1 = {E1}
+e2 = {E2}
+g12 = {G12}
+nu12 = {NU12}
+rho = {RHO}
+[laminate]
+material = "boron"
+angles_deg = [{angles}]
+thickness = {H}
+[geometry]
+kind = "plate"
+length = {A}
+width = {b}
+[boundary]
+edges = "{edges}"
+[aero]
+[sweep]
+flow_angle_deg = [{psi}]
+"#,
+        angles = list(angles),
+        psi = list(&PSI),
+    )
+}
+
+/// Runs the survey, adding its points to `tally`.
+pub fn survey(tally: &mut Tally) {
+    let o = FlutterOptions::default();
+    let (min_strength, trusted) = (o.min_strength, o.trusted_fraction);
+    for (name, angles) in &layups() {
+        let wall = Wall::from_plies(E1, E2, G12, NU12, RHO, angles, H);
+        for (edges, clamped) in [("simply_supported", false), ("clamped", true)] {
+            for b in [5.0, 10.0, 20.0] {
+                for p in &run(&case(angles, b, edges)) {
+                    let psi = p.params.get("flow_angle_deg").unwrap();
+                    let c = plate_flutter_at_least(
+                        &wall,
+                        A,
+                        b,
+                        clamped,
+                        TERMS,
+                        psi,
+                        Some(MODES),
+                        min_strength,
+                        trusted,
+                    );
+                    let label = format!("{name} {edges} {A}×{b} ψ = {psi}°");
+                    match c {
+                        Some(c) => tally.add(&label, p, c.beta),
+                        None => tally.skip(&label, p),
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,120 @@
+//! Shells of revolution against the Ritz solution along the generator (exact cos nθ):
+//! 120 cones and cylinders ([0/90/0] T300 and aluminium walls, h = 1.5 mm, generator
+//! 0.3 m, small-end radius 0.15 m, semi-vertex angle 0–75°, n = 1, 2, 3, 5, 8, both ends
+//! simply supported or clamped), each on the default symmetric strip. Where
+//! `shells::cone_survey_against_ritz` (core) validates the default strip and what the
+//! check takes, this validates the check end to end.
+
+use super::{Tally, run};
+use aeroshell_reference::Wall;
+use aeroshell_reference::ritz_shell::{ShellGeom, shell_flutter};
+
+/// Semi-vertex angles (degrees) and wave numbers of the survey.
+const ALPHAS: [f64; 6] = [0.0, 15.0, 30.0, 45.0, 60.0, 75.0];
+const NS: [usize; 5] = [1, 2, 3, 5, 8];
+/// Ritz terms per displacement (β_cr converged to < 1e-5 by 28: `converged_in_terms`).
+const TERMS: usize = 28;
+
+/// One wall: its `[materials]`/`[laminate]` TOML and the Ritz reference's wall.
+struct WallCase {
+    name: &'static str,
+    toml: &'static str,
+    wall: Wall,
+}
+
+fn walls() -> [WallCase; 2] {
+    [
+        WallCase {
+            name: "[0/90/0] T300",
+            toml: r#"
+[materials.t300]
+e1 = 181e9
+e2 = 10.3e9
+g12 = 7.17e9
+nu12 = 0.28
+rho = 1600.0
+[laminate]
+material = "t300"
+layup = "[0/90/0]"
+thickness = 0.0015
+"#,
+            wall: Wall::from_plies(
+                181e9,
+                10.3e9,
+                7.17e9,
+                0.28,
+                1600.0,
+                &[0.0, 90.0, 0.0],
+                0.0015,
+            ),
+        },
+        WallCase {
+            name: "aluminium",
+            toml: r#"
+[materials.al]
+e1 = 70e9
+e2 = 70e9
+g12 = 26.923076923076923e9
+nu12 = 0.3
+rho = 2700.0
+[laminate]
+material = "al"
+angles_deg = [0]
+thickness = 0.0015
+"#,
+            wall: Wall::isotropic(70e9, 0.3, 2700.0, 0.0015),
+        },
+    ]
+}
+
+/// The case: `wall` on the survey's cone, swept over the semi-vertex angles and n.
+fn case(wall: &WallCase, edges: &str) -> String {
+    let list = |v: &[String]| v.join(", ");
+    let alphas: Vec<String> = ALPHAS.iter().map(|a| format!("{a:.1}")).collect();
+    let ns: Vec<String> = NS.iter().map(|n| n.to_string()).collect();
+    format!(
+        r#"
+title = "survey: {name}, {edges}"
+{toml}
+[geometry]
+kind = "cone"
+length = 0.3
+radius = 0.15
+semi_vertex_deg = 0.0
+[boundary]
+edges = "{edges}"
+[aero]
+[shell]
+[sweep]
+"geometry.semi_vertex_deg" = [{alphas}]
+n = [{ns}]
+"#,
+        name = wall.name,
+        toml = wall.toml,
+        alphas = list(&alphas),
+        ns = list(&ns),
+    )
+}
+
+/// Runs the survey, adding its points to `tally`.
+pub fn survey(tally: &mut Tally) {
+    for wall in &walls() {
+        for (edges, clamped) in [("simply_supported", false), ("clamped", true)] {
+            for p in &run(&case(wall, edges)) {
+                let alpha = p.params.get("geometry.semi_vertex_deg").unwrap();
+                let n = p.params.get("n").unwrap() as usize;
+                let geom = ShellGeom {
+                    length: 0.3,
+                    r1: 0.15,
+                    semi_vertex_deg: alpha,
+                    clamped,
+                };
+                let label = format!("{} {edges} {alpha}° n = {n}", wall.name);
+                match shell_flutter(&wall.wall, &geom, n, TERMS) {
+                    Some(c) => tally.add(&label, p, c.beta),
+                    None => tally.skip(&label, p),
+                }
+            }
+        }
+    }
+}
