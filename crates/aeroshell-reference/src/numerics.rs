@@ -377,8 +377,10 @@ impl ModalFlutter {
     /// below `omega2_trusted` (a truncated basis's top modes coalesce as artefacts: the
     /// core's `trusted_fraction`; eigenvalues above it are left out of the search): as
     /// [`ModalFlutter::coalescence_guided`], then past each weaker one, out of its
-    /// complex interval in steps of 0.1 % (`None` if it is still complex 20 % further
-    /// on), marching on to the next.
+    /// complex interval in steps of 0.1 %, marching on to the next. `None` if a weak
+    /// pair is still complex 20 % further on: without tracking the pair, a new
+    /// coalescence cannot be told from that pair growing stronger (the core keeps such
+    /// a pair out of β_cr however it grows; see README, "weak pairs that strengthen").
     pub fn coalescence_at_least(
         &self,
         n_coarse: usize,

@@ -178,13 +178,25 @@ fn family_matrices(wall: &Wall, g: &PanelGeom, n: usize, mmax: usize) -> [Mat<f6
 /// out: kept, their ω² up to 1e7 times ω1² would swamp the small eigenvalues of the
 /// nonsymmetric solve in round-off; leaving them out changes β_cr by O(ω1²/ω²) ≤ 1e-4).
 pub fn panel_flutter_n(wall: &Wall, g: &PanelGeom, n: usize, mmax: usize) -> Option<Coalescence> {
+    panel_flutter_n_at_least(wall, g, n, mmax, 0.0)
+}
+
+/// As [`panel_flutter_n`], the first coalescence of strength at least `min_strength`
+/// ([`ModalFlutter::coalescence_at_least`]; 0: of any strength).
+pub fn panel_flutter_n_at_least(
+    wall: &Wall,
+    g: &PanelGeom,
+    n: usize,
+    mmax: usize,
+    min_strength: f64,
+) -> Option<Coalescence> {
     let [k, m, ka] = family_matrices(wall, g, n, mmax);
     let (lam, _) = sym_gen_eig_lowest(&k, &m, 3 * mmax);
     let keep = lam.iter().filter(|&&l| l <= 1e4 * lam[0]).count();
     let sys = ModalFlutter::new(&k, &m, &ka, Some(keep));
     // scale: the β of a pinned strip of the lowest family, D11 π³/a³ (any rough value works)
     let scale = wall.d[0][0] * PI.powi(3) / g.a.powi(3);
-    sys.coalescence(scale)
+    sys.coalescence_at_least(usize::MAX, scale, min_strength, f64::INFINITY)
 }
 
 /// The panel's β_cr: the minimum over n = 1..=nmax of [`panel_flutter_n`], with that n.
@@ -194,8 +206,21 @@ pub fn panel_flutter(
     nmax: usize,
     mmax: usize,
 ) -> Option<(f64, usize, Coalescence)> {
+    panel_flutter_at_least(wall, g, nmax, mmax, 0.0)
+}
+
+/// As [`panel_flutter`], over [`panel_flutter_n_at_least`].
+pub fn panel_flutter_at_least(
+    wall: &Wall,
+    g: &PanelGeom,
+    nmax: usize,
+    mmax: usize,
+    min_strength: f64,
+) -> Option<(f64, usize, Coalescence)> {
     (1..=nmax)
-        .filter_map(|n| panel_flutter_n(wall, g, n, mmax).map(|c| (c.beta, n, c)))
+        .filter_map(|n| {
+            panel_flutter_n_at_least(wall, g, n, mmax, min_strength).map(|c| (c.beta, n, c))
+        })
         .min_by(|x, y| x.0.total_cmp(&y.0))
 }
 

@@ -4,9 +4,10 @@
 //! check's tolerance) or flagged: `mesh_converged` or `mode_count_converged` false.
 //!
 //! Slow (minutes), so not in the default run; it runs with
-//!   cargo test --release -p aeroshell-sweep --test survey -- --ignored [plates|shells]
+//!   cargo test --release -p aeroshell-sweep --test survey -- --ignored [plates|panels|shells]
 //! (`harness = false`: its own `main`, which does nothing without `--ignored`).
 
+mod panels;
 mod plates;
 mod shells;
 
@@ -94,6 +95,9 @@ fn main() {
     let mut tally = Tally::default();
     if only("plates") {
         plates::survey(&mut tally);
+    }
+    if only("panels") {
+        panels::survey(&mut tally);
     }
     if only("shells") {
         shells::survey(&mut tally);

@@ -1,0 +1,108 @@
+//! Simply supported curved panels against the exact double-Fourier solution
+//! (`aeroshell_reference::ritz_panel`: Sanders–Koiter, cross-ply walls, Galerkin over
+//! m = 1…20 per n = 1…12, β_cr the least over n of the first coalescence of strength
+//! at least the core's `min_strength`): 72 panels of the seed's Table 5 AS4
+//! graphite–epoxy (E1 = 21e6, E2 = 1.4e6, G12 = 0.6e6, ν12 = 0.3, ρ = 0.1475e-3),
+//! a = 10 along the flow, layups [0/90]s, [0/90] (B ≠ 0) and [0], h = 0.1 and 0.02,
+//! R = 20 and 200, b = 5, 10, 20; cylindrical (axis along the flow) and doubly curved
+//! with R1 = R2 = R (the reference's constant-curvature metric, A1 = A2 = 1).
+
+use super::{Tally, run};
+use aeroshell::flutter::FlutterOptions;
+use aeroshell_reference::Wall;
+use aeroshell_reference::ritz_panel::{PanelGeom, panel_flutter_at_least};
+
+const E1: f64 = 21e6;
+const E2: f64 = 1.4e6;
+const G12: f64 = 0.6e6;
+const NU12: f64 = 0.3;
+const RHO: f64 = 0.1475e-3;
+const A: f64 = 10.0;
+/// Widths of each panel's sweep.
+const WIDTHS: [f64; 3] = [5.0, 10.0, 20.0];
+/// Fourier terms: n = 1…12 across the flow, m = 1…20 along it (converged to < 1e-5:
+/// `ritz_panel::tests`).
+const NMAX: usize = 12;
+const MMAX: usize = 20;
+
+/// Ply angles, bottom first.
+fn layups() -> [(&'static str, Vec<f64>); 3] {
+    [
+        ("[0/90]s", vec![0.0, 90.0, 90.0, 0.0]),
+        ("[0/90]", vec![0.0, 90.0]),
+        ("[0]", vec![0.0]),
+    ]
+}
+
+/// The case: the panel of plies `angles`, thickness `h`, radius `r`, swept over the widths.
+fn case(angles: &[f64], h: f64, r: f64, spherical: bool) -> String {
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:.1}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let geometry = if spherical {
+        format!("kind = \"doubly_curved_panel\"\nradius_x = {r:.1}\nradius_y = {r:.1}")
+    } else {
+        format!("kind = \"cylindrical_panel\"\nradius = {r:.1}")
+    };
+    format!(
+        r#"
+title = "survey panel"
+[materials.as4]
+e1 = {E1}
+e2 = {E2}
+g12 = {G12}
+nu12 = {NU12}
+rho = {RHO}
+[laminate]
+material = "as4"
+angles_deg = [{angles}]
+thickness = {h}
+[geometry]
+{geometry}
+length = {A:.1}
+width = 10.0
+[boundary]
+edges = "simply_supported"
+[aero]
+[sweep]
+"geometry.width" = [{widths}]
+"#,
+        angles = list(angles),
+        widths = list(&WIDTHS),
+    )
+}
+
+/// Runs the survey, adding its points to `tally`.
+pub fn survey(tally: &mut Tally) {
+    let min_strength = FlutterOptions::default().min_strength;
+    for spherical in [false, true] {
+        for (name, angles) in &layups() {
+            for h in [0.1, 0.02] {
+                let wall = Wall::from_plies(E1, E2, G12, NU12, RHO, angles, h);
+                for r in [20.0, 200.0] {
+                    for p in &run(&case(angles, h, r, spherical)) {
+                        let b = p.params.get("geometry.width").unwrap();
+                        let g = if spherical {
+                            PanelGeom::spherical(A, b, r)
+                        } else {
+                            PanelGeom::cylindrical(A, b, r)
+                        };
+                        let kind = if spherical {
+                            "doubly curved"
+                        } else {
+                            "cylindrical"
+                        };
+                        let label = format!("{kind} {name} h {h} R {r} {A}×{b}");
+                        match panel_flutter_at_least(&wall, &g, NMAX, MMAX, min_strength) {
+                            Some((beta, _, _)) => tally.add(&label, p, beta),
+                            None => tally.skip(&label, p),
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
