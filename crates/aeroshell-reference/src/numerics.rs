@@ -380,7 +380,7 @@ impl ModalFlutter {
     /// complex interval in steps of 0.1 %, marching on to the next. `None` if a weak
     /// pair is still complex 20 % further on: without tracking the pair, a new
     /// coalescence cannot be told from that pair growing stronger (the core keeps such
-    /// a pair out of β_cr however it grows; see README, "weak pairs that strengthen").
+    /// a pair out of β_cr however it grows: README, the search's strength limitation).
     pub fn coalescence_at_least(
         &self,
         n_coarse: usize,
