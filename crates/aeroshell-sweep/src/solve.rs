@@ -222,13 +222,22 @@ fn solve_one(
     }
 }
 
-/// Solves one structure group; never fails (a failure becomes the points' status).
-fn solve_group(
-    points: &[&Point],
+/// A structure group solved on its own mesh, and its mesh check still to run.
+struct Group<'p> {
+    points: Vec<&'p Point>,
+    setups: Vec<PointSetup>,
+    outcomes: Vec<Outcome>,
+    check: Option<MeshCheck>,
+}
+
+/// Solves one structure group on its own mesh; never fails (a failure becomes the
+/// points' status). Points the mesh check will not take are reported at once.
+fn solve_group<'p>(
+    points: Vec<&'p Point>,
     integer: &[String],
     detail: &(dyn Fn(usize) -> bool + Sync),
     solved: OnSolved<'_>,
-) -> Vec<Outcome> {
+) -> Group<'p> {
     let setups: Vec<PointSetup> = points.iter().map(|p| setup(p, integer)).collect();
     let fail = |status: &str| -> Vec<Outcome> {
         setups
@@ -243,42 +252,47 @@ fn solve_group(
             })
             .collect()
     };
+    let failed = |outcomes: Vec<Outcome>, setups: Vec<PointSetup>| Group {
+        points: points.clone(),
+        setups,
+        outcomes,
+        check: None,
+    };
     let (m, fo) = match catch_unwind(AssertUnwindSafe(|| structure(&points[0].case))) {
         Ok(Ok(s)) => s,
-        Ok(Err(e)) => return fail(&e),
-        Err(p) => return fail(&panic_message(p)),
+        Ok(Err(e)) => return failed(fail(&e), setups.clone()),
+        Err(p) => return failed(fail(&panic_message(p)), setups.clone()),
     };
     let bases = match FlutterBases::new(&m, &fo) {
         Ok(b) => b,
-        Err(e) => return fail(&e.to_string()),
+        Err(e) => return failed(fail(&e.to_string()), setups.clone()),
     };
     let case = &points[0].case;
-    let revolution = case.geometry.kind.is_revolution();
-    let check = case.mesh.converges();
-    let mut outcomes: Vec<Outcome> = points
+    let outcomes: Vec<Outcome> = points
         .par_iter()
         .zip(setups.par_iter())
-        .map(|(p, su)| {
-            let o = solve_one(&m, &bases, p, su, detail(p.index));
-            // Checked points are reported once their check is done.
-            if !check {
-                solved(&o);
-            }
-            o
-        })
+        .map(|(p, su)| solve_one(&m, &bases, p, su, detail(p.index)))
         .collect();
-    if check {
-        converge_mesh(
-            points,
-            &setups,
-            &mut outcomes,
+    let check = case.mesh.converges().then(|| {
+        MeshCheck::new(
+            &outcomes,
             fo.strong_threshold,
-            revolution,
-            detail,
-        );
-        outcomes.iter().for_each(solved);
+            case.geometry.kind.is_revolution(),
+            setups[0].mesh,
+        )
+    });
+    // Checked points are reported once their check is done.
+    for (k, o) in outcomes.iter().enumerate() {
+        if check.as_ref().is_none_or(|c| !c.takes(k)) {
+            solved(o);
+        }
     }
-    outcomes
+    Group {
+        points,
+        setups,
+        outcomes,
+        check,
+    }
 }
 
 /// Relative change of β_cr between meshes that counts as converged.
@@ -291,19 +305,20 @@ const MESH_MAX_ELEMENTS: usize = 4096;
 /// check refines the circumferential mesh (`FlutterInfo::circumferential_purity`).
 const PURITY_MIN: f64 = 0.99999;
 
-/// The mesh-convergence check. A weak coalescence (strength below the strong threshold)
-/// opens where two modes' small frequency gap says, and the mesh error of that gap is
-/// amplified in β: a clamped spherical panel's weak modes 3–4 onset moved by 16 % from
-/// its 9 × 9 default to 32 × 32 while its frequencies were within 0.3 %, and a weak
-/// crossing that passes `min_strength` on one mesh can fall below it on the next (a
-/// [45/−45]s square plate: β* 44.7 on 8 × 8, then 223.4, its strong modes 1–2). So every
-/// point of the group whose β_cr is such a coalescence is solved again on meshes refined
-/// by 1.5 in each direction (along the generator only, on a strip), one shared model and
-/// basis ladder per mesh, until the last change of β_cr is within 0.5 % and no larger
-/// than the change before it (so three meshes at least); at most three refinements and
-/// 64 × 64 elements. The last mesh's result is reported, with the
-/// history; strong coalescences (the classical plate and shell boundaries, converged on
-/// the default meshes: `crates/aeroshell/tests/`) are not checked along the generator.
+/// The mesh-convergence check of one group. A weak coalescence (strength below the
+/// strong threshold) opens where two modes' small frequency gap says, and the mesh
+/// error of that gap is amplified in β: a clamped spherical panel's weak modes 3–4
+/// onset moved by 16 % from its 9 × 9 default to 32 × 32 while its frequencies were
+/// within 0.3 %, and a weak crossing that passes `min_strength` on one mesh can fall
+/// below it on the next (a [45/−45]s square plate: β* 44.7 on 8 × 8, then 223.4, its
+/// strong modes 1–2). So every point of the group whose β_cr is such a coalescence is
+/// solved again on meshes refined by 1.5 in each direction (along the generator only,
+/// on a strip), one shared model and basis ladder per mesh, until the last change of
+/// β_cr is within 0.5 % and no larger than the change before it (so three meshes at
+/// least); at most three refinements and 64 × 64 elements. The last mesh's result is
+/// reported, with the history; strong coalescences (the classical plate and shell
+/// boundaries, converged on the default meshes: `crates/aeroshell/tests/`) are not
+/// checked along the generator.
 ///
 /// On a strip exact for its wall a point is also checked, in the circumferential mesh,
 /// when its modes up to β_cr's pair are not pure harmonics of n (share below
@@ -319,65 +334,116 @@ const PURITY_MIN: f64 = 0.99999;
 /// missed something, and a finer mesh can show it (a 15° [0/90/0] cone at n = 5: a
 /// strong pair 6–8 at 100 modes, unconverged, +8 % against Ritz; on 30 and 45 axial
 /// elements a weak pair 29–30 comes first, converged in the mode count, within 0.5 %).
-fn converge_mesh(
-    points: &[&Point],
-    setups: &[PointSetup],
-    outcomes: &mut [Outcome],
-    strong: f64,
+///
+/// The check runs one refinement at a time across all groups of a sweep
+/// ([`solve_points`]), so that the cores share each level's solves rather than wait on
+/// one group's chain of finer meshes.
+struct MeshCheck {
+    /// Weak, or a mode-count loop that did not settle: checked along the generator.
+    weak: Vec<bool>,
+    /// Aliased modes (on this or a finer mesh): checked around the circumference.
+    impure: Vec<bool>,
+    /// The points checked, in group order.
+    checked: Vec<usize>,
+    history: Vec<Vec<MeshStepRecord>>,
+    agreed: Vec<bool>,
+    /// Points still moving.
+    todo: Vec<usize>,
+    /// The last mesh solved (a quarter-wave strip's model meshes half of its ny).
+    mesh: (usize, usize),
     revolution: bool,
-    detail: &(dyn Fn(usize) -> bool + Sync),
-) {
-    let solved = |o: &Outcome| o.record.status == "ok" && o.record.beta_cr.is_some();
-    // Weak, or a mode-count loop that did not settle: both checked as weak ones.
-    let weak: Vec<bool> = outcomes
-        .iter()
-        .map(|o| {
-            solved(o)
-                && (o.record.strength.is_some_and(|s| s < strong)
-                    || o.record.mode_count_converged == Some(false))
-        })
-        .collect();
-    let aliased = |o: &Outcome| {
-        solved(o)
-            && o.record
-                .circumferential_purity
-                .is_some_and(|p| p < PURITY_MIN)
-    };
-    let mut impure: Vec<bool> = outcomes.iter().map(aliased).collect();
-    let checked: Vec<usize> = (0..points.len())
-        .filter(|&k| weak[k] || impure[k])
-        .collect();
-    let step = |o: &Outcome| MeshStepRecord {
+}
+
+/// A solved point with a flutter boundary.
+fn solved_ok(o: &Outcome) -> bool {
+    o.record.status == "ok" && o.record.beta_cr.is_some()
+}
+
+/// β_cr of point `o` on aliased modes ([`PURITY_MIN`]).
+fn aliased(o: &Outcome) -> bool {
+    solved_ok(o)
+        && o.record
+            .circumferential_purity
+            .is_some_and(|p| p < PURITY_MIN)
+}
+
+/// One step of a mesh history.
+fn step_record(o: &Outcome) -> MeshStepRecord {
+    MeshStepRecord {
         nx: o.record.mesh_nx,
         ny: o.record.mesh_ny,
         beta_cr: o.record.beta_cr,
-    };
-    let mut history: Vec<Vec<MeshStepRecord>> = outcomes.iter().map(|o| vec![step(o)]).collect();
-    let mut agreed = vec![false; points.len()];
-    let mut todo = checked.clone();
-    // The case's mesh (a quarter-wave strip's model meshes half of its ny).
-    let (mut nx, mut ny) = setups[0].mesh;
-    for _ in 0..MESH_REFINEMENTS {
-        if todo.is_empty() {
-            break;
+    }
+}
+
+impl MeshCheck {
+    /// The check of a group's `outcomes` on its mesh `mesh`.
+    fn new(outcomes: &[Outcome], strong: f64, revolution: bool, mesh: (usize, usize)) -> Self {
+        let weak: Vec<bool> = outcomes
+            .iter()
+            .map(|o| {
+                solved_ok(o)
+                    && (o.record.strength.is_some_and(|s| s < strong)
+                        || o.record.mode_count_converged == Some(false))
+            })
+            .collect();
+        let impure: Vec<bool> = outcomes.iter().map(aliased).collect();
+        let checked: Vec<usize> = (0..outcomes.len())
+            .filter(|&k| weak[k] || impure[k])
+            .collect();
+        Self {
+            history: outcomes.iter().map(|o| vec![step_record(o)]).collect(),
+            agreed: vec![false; outcomes.len()],
+            todo: checked.clone(),
+            weak,
+            impure,
+            checked,
+            mesh,
+            revolution,
         }
-        if !revolution {
+    }
+
+    /// Whether point `k` is checked.
+    fn takes(&self, k: usize) -> bool {
+        self.checked.binary_search(&k).is_ok()
+    }
+
+    /// Whether a refinement is still to run.
+    fn active(&self) -> bool {
+        !self.todo.is_empty()
+    }
+
+    /// Solves the points still moving on the next finer mesh; ends the check (no point
+    /// left to do) when none moves, the mesh would be too large or the finer structure
+    /// fails.
+    fn refine(
+        &mut self,
+        points: &[&Point],
+        setups: &[PointSetup],
+        outcomes: &mut [Outcome],
+        detail: &(dyn Fn(usize) -> bool + Sync),
+    ) {
+        let (mut nx, mut ny) = self.mesh;
+        if !self.revolution {
             nx = (3 * nx).div_ceil(2);
             ny = (3 * ny).div_ceil(2);
         } else {
-            if todo.iter().any(|&k| weak[k]) {
+            if self.todo.iter().any(|&k| self.weak[k]) {
                 nx = (3 * nx).div_ceil(2);
             }
             // Even, so that a quarter-wave strip stays one (4, 6, 10, 16; 8, 12, 18, 28).
-            if todo.iter().any(|&k| impure[k]) {
+            if self.todo.iter().any(|&k| self.impure[k]) {
                 ny = (3 * ny).div_ceil(2);
                 ny += ny % 2;
             }
         }
+        self.mesh = (nx, ny);
         if nx * ny > MESH_MAX_ELEMENTS {
-            break;
+            self.todo.clear();
+            return;
         }
-        let refined: Vec<Point> = todo
+        let refined: Vec<Point> = self
+            .todo
             .iter()
             .map(|&k| {
                 let mut p = points[k].clone();
@@ -387,14 +453,16 @@ fn converge_mesh(
             })
             .collect();
         let Ok(Ok((m, fo))) = catch_unwind(AssertUnwindSafe(|| structure(&refined[0].case))) else {
-            break;
+            self.todo.clear();
+            return;
         };
         let Ok(bases) = FlutterBases::new(&m, &fo) else {
-            break;
+            self.todo.clear();
+            return;
         };
         let new: Vec<Outcome> = refined
             .par_iter()
-            .zip(todo.par_iter())
+            .zip(self.todo.par_iter())
             .map(|(p, &k)| {
                 let su = PointSetup {
                     mesh: (nx, ny),
@@ -404,14 +472,14 @@ fn converge_mesh(
             })
             .collect();
         let mut next = Vec::new();
-        for (&k, o) in todo.iter().zip(new) {
+        for (&k, o) in self.todo.iter().zip(new) {
             // A point that fails on the finer mesh keeps its last result, unconverged.
             if o.record.status != "ok" {
                 continue;
             }
-            history[k].push(step(&o));
+            self.history[k].push(step_record(&o));
             // A finer generator mesh can bring in aliased modes: ny follows from then on.
-            impure[k] |= aliased(&o);
+            self.impure[k] |= aliased(&o);
             // Converged: the last change within the tolerance and no larger than the one
             // before it (three meshes at least: two can agree by a crossing of a
             // non-monotone history — a clamped–SS [45/−45]s plate at ψ = 60°: 8², 12²
@@ -420,7 +488,7 @@ fn converge_mesh(
                 (Some(x), Some(y)) => ((y - x) / y).abs(),
                 _ => f64::INFINITY,
             };
-            let agree = match history[k].as_slice() {
+            let agree = match self.history[k].as_slice() {
                 [.., a, b, c] => {
                     let (last, prev) = (change(b, c), change(a, b));
                     last <= MESH_TOLERANCE && last <= prev
@@ -428,21 +496,28 @@ fn converge_mesh(
                 _ => false,
             };
             outcomes[k] = o;
-            agreed[k] = agree;
+            self.agreed[k] = agree;
             if !agree {
                 next.push(k);
             }
         }
-        todo = next;
+        self.todo = next;
     }
-    for &k in &checked {
-        let r = &mut outcomes[k].record;
-        r.mesh_converged = Some(agreed[k]);
-        r.mesh_history = Some(std::mem::take(&mut history[k]));
+
+    /// Writes the verdicts and histories into the checked points' records.
+    fn finish(mut self, outcomes: &mut [Outcome]) {
+        for &k in &self.checked {
+            let r = &mut outcomes[k].record;
+            r.mesh_converged = Some(self.agreed[k]);
+            r.mesh_history = Some(std::mem::take(&mut self.history[k]));
+        }
     }
 }
 
 /// Solves `points` in parallel (on the current rayon pool); outcomes in the order given.
+/// Every structure group first on its own mesh, then the mesh check one refinement at a
+/// time across the groups ([`MeshCheck`]); each point's result depends on its own
+/// history only, so the order of work does not change it.
 pub fn solve_points(
     points: &[&Point],
     integer: &[String],
@@ -450,16 +525,28 @@ pub fn solve_points(
     solved: OnSolved<'_>,
 ) -> Vec<Outcome> {
     let groups = structure_groups(points);
-    let outcomes: Vec<Vec<Outcome>> = groups
+    let mut solved_groups: Vec<Group<'_>> = groups
         .par_iter()
         .map(|g| {
             let members: Vec<&Point> = g.iter().map(|&k| points[k]).collect();
-            solve_group(&members, integer, detail, solved)
+            solve_group(members, integer, detail, solved)
         })
         .collect();
+    for _ in 0..MESH_REFINEMENTS {
+        solved_groups.par_iter_mut().for_each(|g| {
+            if let Some(c) = g.check.as_mut().filter(|c| c.active()) {
+                c.refine(&g.points, &g.setups, &mut g.outcomes, detail);
+            }
+        });
+    }
     let mut slots: Vec<Option<Outcome>> = vec![None; points.len()];
-    for (g, outs) in groups.iter().zip(outcomes) {
-        for (&k, o) in g.iter().zip(outs) {
+    for (g, mut group) in groups.iter().zip(solved_groups) {
+        if let Some(c) = group.check.take() {
+            let checked = c.checked.clone();
+            c.finish(&mut group.outcomes);
+            checked.iter().for_each(|&k| solved(&group.outcomes[k]));
+        }
+        for (&k, o) in g.iter().zip(group.outcomes) {
             slots[k] = Some(o);
         }
     }
