@@ -16,6 +16,14 @@ use aeroshell_sweep::{Case, PointRecord, RunOptions, run_case};
 /// The mesh check's tolerance.
 const TOLERANCE: f64 = 5e-3;
 
+/// The body of a TOML array of the floats `v` (one decimal: every survey value has one).
+fn floats(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format!("{x:.1}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// The points of the case `src`, run with the default options.
 fn run(src: &str) -> Vec<PointRecord> {
     run_case(&Case::from_toml_str(src).unwrap(), &RunOptions::default())

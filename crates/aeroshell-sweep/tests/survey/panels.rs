@@ -7,7 +7,7 @@
 //! R = 20 and 200, b = 5, 10, 20; cylindrical (axis along the flow) and doubly curved
 //! with R1 = R2 = R (the reference's constant-curvature metric, A1 = A2 = 1).
 
-use super::{Tally, run};
+use super::{Tally, floats, run};
 use aeroshell::flutter::FlutterOptions;
 use aeroshell_reference::Wall;
 use aeroshell_reference::ritz_panel::{PanelGeom, panel_flutter_at_least};
@@ -36,12 +36,6 @@ fn layups() -> [(&'static str, Vec<f64>); 3] {
 
 /// The case: the panel of plies `angles`, thickness `h`, radius `r`, swept over the widths.
 fn case(angles: &[f64], h: f64, r: f64, spherical: bool) -> String {
-    let list = |v: &[f64]| {
-        v.iter()
-            .map(|x| format!("{x:.1}"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
     let geometry = if spherical {
         format!("kind = \"doubly_curved_panel\"\nradius_x = {r:.1}\nradius_y = {r:.1}")
     } else {
@@ -70,8 +64,8 @@ edges = "simply_supported"
 [sweep]
 "geometry.width" = [{widths}]
 "#,
-        angles = list(angles),
-        widths = list(&WIDTHS),
+        angles = floats(angles),
+        widths = floats(&WIDTHS),
     )
 }
 

@@ -7,7 +7,7 @@
 //! the unsymmetric [0/90] (B ≠ 0), widths b = 5, 10, 20, all edges simply supported or
 //! clamped, flow at ψ = 0, 30, 60° from x; each on its default mesh.
 
-use super::{Tally, run};
+use super::{Tally, floats, run};
 use aeroshell::flutter::FlutterOptions;
 use aeroshell_reference::Wall;
 use aeroshell_reference::ritz_plate::plate_flutter_at_least;
@@ -52,12 +52,6 @@ fn layups() -> [(&'static str, Vec<f64>); 4] {
 
 /// The case: the plate `b` wide of plies `angles` with `edges`, swept over the flow angles.
 fn case(angles: &[f64], b: f64, edges: &str) -> String {
-    let list = |v: &[f64]| {
-        v.iter()
-            .map(|x| format!("{x:.1}"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
     format!(
         r#"
 title = "survey plate"
@@ -81,8 +75,8 @@ edges = "{edges}"
 [sweep]
 flow_angle_deg = [{psi}]
 "#,
-        angles = list(angles),
-        psi = list(&PSI),
+        angles = floats(angles),
+        psi = floats(&PSI),
     )
 }
 

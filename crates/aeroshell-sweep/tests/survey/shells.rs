@@ -5,7 +5,7 @@
 //! `shells::cone_survey_against_ritz` (core) validates the default strip and what the
 //! check takes, this validates the check end to end.
 
-use super::{Tally, run};
+use super::{Tally, floats, run};
 use aeroshell_reference::Wall;
 use aeroshell_reference::ritz_shell::{ShellGeom, shell_flutter};
 
@@ -26,18 +26,7 @@ fn walls() -> [WallCase; 2] {
     [
         WallCase {
             name: "[0/90/0] T300",
-            toml: r#"
-[materials.t300]
-e1 = 181e9
-e2 = 10.3e9
-g12 = 7.17e9
-nu12 = 0.28
-rho = 1600.0
-[laminate]
-material = "t300"
-layup = "[0/90/0]"
-thickness = 0.0015
-"#,
+            toml: include_str!("../fixtures/t300_wall.toml"),
             wall: Wall::from_plies(
                 181e9,
                 10.3e9,
@@ -69,8 +58,6 @@ thickness = 0.0015
 
 /// The case: `wall` on the survey's cone, swept over the semi-vertex angles and n.
 fn case(wall: &WallCase, edges: &str) -> String {
-    let list = |v: &[String]| v.join(", ");
-    let alphas: Vec<String> = ALPHAS.iter().map(|a| format!("{a:.1}")).collect();
     let ns: Vec<String> = NS.iter().map(|n| n.to_string()).collect();
     format!(
         r#"
@@ -91,8 +78,8 @@ n = [{ns}]
 "#,
         name = wall.name,
         toml = wall.toml,
-        alphas = list(&alphas),
-        ns = list(&ns),
+        alphas = floats(&ALPHAS),
+        ns = ns.join(", "),
     )
 }
 

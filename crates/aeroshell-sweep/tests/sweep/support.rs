@@ -19,16 +19,7 @@ pub fn t300_cone(alpha: f64, boundary: &str, n: usize, extra: &str) -> String {
     format!(
         r#"
 title = "{alpha} deg [0/90/0] cone, n = {n}"
-[materials.t300]
-e1 = 181e9
-e2 = 10.3e9
-g12 = 7.17e9
-nu12 = 0.28
-rho = 1600.0
-[laminate]
-material = "t300"
-layup = "[0/90/0]"
-thickness = 0.0015
+{wall}
 [geometry]
 kind = "cone"
 length = 0.3
@@ -40,7 +31,8 @@ semi_vertex_deg = {alpha}
 [shell]
 n = {n}
 {extra}
-"#
+"#,
+        wall = include_str!("../fixtures/t300_wall.toml")
     )
 }
 
