@@ -11,6 +11,7 @@ mod panels;
 mod plates;
 mod shells;
 
+use aeroshell_reference::Wall;
 use aeroshell_sweep::{Case, PointRecord, RunOptions, run_case};
 
 /// The mesh check's tolerance.
@@ -22,6 +23,43 @@ fn floats(v: &[f64]) -> String {
         .map(|x| format!("{x:.1}"))
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+/// An orthotropic material of a survey: one source for the case file's tables and the
+/// reference's wall.
+struct Orthotropic {
+    /// The key under `[materials]`.
+    name: &'static str,
+    e1: f64,
+    e2: f64,
+    g12: f64,
+    nu12: f64,
+    rho: f64,
+}
+
+impl Orthotropic {
+    /// The `[materials]` and `[laminate]` tables of plies at `angles` (bottom first),
+    /// total thickness `h`.
+    fn tables(&self, angles: &[f64], h: f64) -> String {
+        let Self {
+            name,
+            e1,
+            e2,
+            g12,
+            nu12,
+            rho,
+        } = self;
+        format!(
+            "[materials.{name}]\ne1 = {e1}\ne2 = {e2}\ng12 = {g12}\nnu12 = {nu12}\nrho = {rho}\n\
+             [laminate]\nmaterial = \"{name}\"\nangles_deg = [{}]\nthickness = {h}\n",
+            floats(angles)
+        )
+    }
+
+    /// The reference's wall of the same plies.
+    fn wall(&self, angles: &[f64], h: f64) -> Wall {
+        Wall::from_plies(self.e1, self.e2, self.g12, self.nu12, self.rho, angles, h)
+    }
 }
 
 /// The points of the case `src`, run with the default options.

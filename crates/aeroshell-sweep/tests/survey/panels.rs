@@ -7,16 +7,19 @@
 //! R = 20 and 200, b = 5, 10, 20; cylindrical (axis along the flow) and doubly curved
 //! with R1 = R2 = R (the reference's constant-curvature metric, A1 = A2 = 1).
 
-use super::{Tally, floats, run};
+use super::{Orthotropic, Tally, floats, run};
 use aeroshell::flutter::FlutterOptions;
-use aeroshell_reference::Wall;
 use aeroshell_reference::ritz_panel::{PanelGeom, panel_flutter_at_least};
 
-const E1: f64 = 21e6;
-const E2: f64 = 1.4e6;
-const G12: f64 = 0.6e6;
-const NU12: f64 = 0.3;
-const RHO: f64 = 0.1475e-3;
+/// The seed's Table 5 AS4 graphite–epoxy.
+const AS4: Orthotropic = Orthotropic {
+    name: "as4",
+    e1: 21e6,
+    e2: 1.4e6,
+    g12: 0.6e6,
+    nu12: 0.3,
+    rho: 0.1475e-3,
+};
 const A: f64 = 10.0;
 /// Widths of each panel's sweep.
 const WIDTHS: [f64; 3] = [5.0, 10.0, 20.0];
@@ -44,17 +47,7 @@ fn case(angles: &[f64], h: f64, r: f64, spherical: bool) -> String {
     format!(
         r#"
 title = "survey panel"
-[materials.as4]
-e1 = {E1}
-e2 = {E2}
-g12 = {G12}
-nu12 = {NU12}
-rho = {RHO}
-[laminate]
-material = "as4"
-angles_deg = [{angles}]
-thickness = {h}
-[geometry]
+{tables}[geometry]
 {geometry}
 length = {A:.1}
 width = 10.0
@@ -64,7 +57,7 @@ edges = "simply_supported"
 [sweep]
 "geometry.width" = [{widths}]
 "#,
-        angles = floats(angles),
+        tables = AS4.tables(angles, h),
         widths = floats(&WIDTHS),
     )
 }
@@ -75,7 +68,7 @@ pub fn survey(tally: &mut Tally) {
     for spherical in [false, true] {
         for (name, angles) in &layups() {
             for h in [0.1, 0.02] {
-                let wall = Wall::from_plies(E1, E2, G12, NU12, RHO, angles, h);
+                let wall = AS4.wall(angles, h);
                 for r in [20.0, 200.0] {
                     for p in &run(&case(angles, h, r, spherical)) {
                         let b = p.params.get("geometry.width").unwrap();

@@ -7,17 +7,19 @@
 //! the unsymmetric [0/90] (B ≠ 0), widths b = 5, 10, 20, all edges simply supported or
 //! clamped, flow at ψ = 0, 30, 60° from x; each on its default mesh.
 
-use super::{Tally, floats, run};
+use super::{Orthotropic, Tally, floats, run};
 use aeroshell::flutter::FlutterOptions;
-use aeroshell_reference::Wall;
 use aeroshell_reference::ritz_plate::plate_flutter_at_least;
 
 /// The seed's boron–epoxy.
-const E1: f64 = 31e6;
-const E2: f64 = 2.7e6;
-const G12: f64 = 0.75e6;
-const NU12: f64 = 0.28;
-const RHO: f64 = 0.192e-3;
+const BORON: Orthotropic = Orthotropic {
+    name: "boron",
+    e1: 31e6,
+    e2: 2.7e6,
+    g12: 0.75e6,
+    nu12: 0.28,
+    rho: 0.192e-3,
+};
 const A: f64 = 10.0;
 const H: f64 = 0.1;
 /// Flow angles of each plate's sweep.
@@ -55,17 +57,7 @@ fn case(angles: &[f64], b: f64, edges: &str) -> String {
     format!(
         r#"
 title = "survey plate"
-[materials.boron]
-e1 = {E1}
-e2 = {E2}
-g12 = {G12}
-nu12 = {NU12}
-rho = {RHO}
-[laminate]
-material = "boron"
-angles_deg = [{angles}]
-thickness = {H}
-[geometry]
+{tables}[geometry]
 kind = "plate"
 length = {A}
 width = {b}
@@ -75,7 +67,7 @@ edges = "{edges}"
 [sweep]
 flow_angle_deg = [{psi}]
 "#,
-        angles = floats(angles),
+        tables = BORON.tables(angles, H),
         psi = floats(&PSI),
     )
 }
@@ -85,7 +77,7 @@ pub fn survey(tally: &mut Tally) {
     let o = FlutterOptions::default();
     let (min_strength, trusted) = (o.min_strength, o.trusted_fraction);
     for (name, angles) in &layups() {
-        let wall = Wall::from_plies(E1, E2, G12, NU12, RHO, angles, H);
+        let wall = BORON.wall(angles, H);
         for (edges, clamped) in [("simply_supported", false), ("clamped", true)] {
             for b in [5.0, 10.0, 20.0] {
                 for p in &run(&case(angles, b, edges)) {
