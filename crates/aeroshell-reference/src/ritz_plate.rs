@@ -18,7 +18,9 @@
 use super::Wall;
 use super::numerics::{
     Coalescence, ModalFlutter, bubble_basis, frequencies, gauss_legendre, select,
+    sym_gen_eig_lowest,
 };
+use super::ritz_panel::PanelGeom;
 use faer::Mat;
 
 /// Modes of the truncated system that guides the flutter search (the result is the full
@@ -31,16 +33,34 @@ const V: usize = 1;
 const W: usize = 2;
 
 /// Strain components as sums of (component, field, x-derivative order, y-derivative order,
-/// coefficient) over (ε1, ε2, γ, κ1, κ2, 2κ12).
-const TERMS: [(usize, usize, usize, usize, f64); 7] = [
-    (0, U, 1, 0, 1.0),
-    (1, V, 0, 1, 1.0),
-    (2, U, 0, 1, 1.0),
-    (2, V, 1, 0, 1.0),
-    (3, W, 2, 0, -1.0),
-    (4, W, 0, 2, -1.0),
-    (5, W, 1, 1, -2.0),
-];
+/// coefficient) over (ε1, ε2, γ, κ1, κ2, 2κ12): Sanders–Koiter kinematics on a flat metric
+/// (A1 = A2 = 1) with constant curvatures k1 = 1/R1, k2 = 1/R2 (formulation.md):
+///
+/// ε1 = u_x + k1 w, ε2 = v_y + k2 w, γ = v_x + u_y, κ1 = −w_xx + k1 u_x, κ2 = −w_yy + k2 v_y,
+/// 2κ12 = −2w_xy + ½(3k2 − k1) v_x + ½(3k1 − k2) u_y
+///
+/// (β1 = −w_x + k1 u, β2 = −w_y + k2 v, φ = ½(v_x − u_y), 2κ12 = β2,1 + β1,2 + (k2 − k1) φ);
+/// `donnell` drops the u, v terms of the curvatures. k1 = k2 = 0 is the plate.
+fn terms(k1: f64, k2: f64, donnell: bool) -> Vec<(usize, usize, usize, usize, f64)> {
+    let s = if donnell { 0.0 } else { 1.0 };
+    let mut t = vec![
+        (0, U, 1, 0, 1.0),
+        (0, W, 0, 0, k1),
+        (1, V, 0, 1, 1.0),
+        (1, W, 0, 0, k2),
+        (2, U, 0, 1, 1.0),
+        (2, V, 1, 0, 1.0),
+        (3, W, 2, 0, -1.0),
+        (3, U, 1, 0, s * k1),
+        (4, W, 0, 2, -1.0),
+        (4, V, 0, 1, s * k2),
+        (5, W, 1, 1, -2.0),
+        (5, V, 1, 0, s * 0.5 * (3.0 * k2 - k1)),
+        (5, U, 0, 1, s * 0.5 * (3.0 * k1 - k2)),
+    ];
+    t.retain(|x| x.4 != 0.0);
+    t
+}
 
 /// Ritz matrices of the plate.
 pub struct PlateRitz {
@@ -54,6 +74,10 @@ pub struct PlateRitz {
     pub fields: Vec<usize>,
     /// Per DOF: (field, i, j) with i the x- and j the y-index of the Ritz function.
     pub dofs: Vec<(usize, usize, usize)>,
+    /// Sides a (along x) and b.
+    pub a: f64,
+    /// Width b.
+    pub b: f64,
 }
 
 /// 1-D integrals I[f][g][da][db](i, k) = ∫ (dᵃX_i^f)(dᵇX_k^g) dx over [0, len].
@@ -87,6 +111,29 @@ fn integrals_1d(len: f64, p: usize, exps: [u32; 3]) -> Vec<Vec<[[Mat<f64>; 3]; 3
 impl PlateRitz {
     /// Assembles K, M, Ka (per unit β, flow angle ψ in degrees) with p × p functions per field.
     pub fn new(wall: &Wall, a: f64, b: f64, clamped: bool, p: usize, flow_angle_deg: f64) -> Self {
+        let flat = PanelGeom {
+            a,
+            b,
+            k1: 0.0,
+            k2: 0.0,
+            donnell: false,
+        };
+        Self::curved(wall, &flat, clamped, p, flow_angle_deg)
+    }
+
+    /// As [`PlateRitz::new`] for the shallow panel `g` (constant curvatures, A1 = A2 = 1,
+    /// Sanders–Koiter or Donnell: [`terms`]); the in-plane fields are always kept when a
+    /// curvature is non-zero (it couples them to w).
+    pub fn curved(
+        wall: &Wall,
+        g: &PanelGeom,
+        clamped: bool,
+        p: usize,
+        flow_angle_deg: f64,
+    ) -> Self {
+        let (a, b) = (g.a, g.b);
+        let terms = terms(g.k1, g.k2, g.donnell);
+        let curved = g.k1 != 0.0 || g.k2 != 0.0;
         // bubble exponents per field in x and in y
         let (ex, ey) = if clamped {
             ([1, 1, 2], [1, 1, 2])
@@ -95,7 +142,7 @@ impl PlateRitz {
         };
         let ix = integrals_1d(a, p, ex);
         let iy = integrals_1d(b, p, ey);
-        let fields: Vec<usize> = if wall.coupling_ratio() < 1e-13 {
+        let fields: Vec<usize> = if !curved && wall.coupling_ratio() < 1e-13 {
             vec![W]
         } else {
             vec![U, V, W]
@@ -120,9 +167,9 @@ impl PlateRitz {
                     }
                 }
             };
-        for &(ct, ft, xt, yt, at) in &TERMS {
+        for &(ct, ft, xt, yt, at) in &terms {
             let Some(of) = off(ft) else { continue };
-            for &(cs, fs, xs, ys, as_) in &TERMS {
+            for &(cs, fs, xs, ys, as_) in &terms {
                 let Some(og) = off(fs) else { continue };
                 let coef = c[ct][cs] * at * as_;
                 if coef == 0.0 {
@@ -172,6 +219,8 @@ impl PlateRitz {
             ka,
             fields,
             dofs,
+            a,
+            b,
         }
     }
 }
@@ -258,47 +307,106 @@ pub fn plate_flutter_at_least(
     min_strength: f64,
     trusted_fraction: f64,
 ) -> Option<Coalescence> {
-    let r = PlateRitz::new(wall, a, b, clamped, p, flow_angle_deg);
-    let classes = r.symmetry_classes(wall, flow_angle_deg);
-    let mut systems: Vec<ModalFlutter> = classes
-        .iter()
-        .map(|idx| {
-            let (k, m, ka) = (select(&r.k, idx), select(&r.m, idx), select(&r.ka, idx));
-            ModalFlutter::new(&k, &m, &ka, n_modes)
-        })
-        .collect();
-    let mut all_w2: Vec<f64> = systems
-        .iter()
-        .flat_map(|s| s.omega2.iter().copied())
-        .collect();
-    all_w2.sort_by(f64::total_cmp);
-    if let Some(n) = n_modes {
-        // keep the lowest n modes overall
-        let cut = all_w2[n.min(all_w2.len()) - 1];
-        for s in systems.iter_mut() {
-            let keep = s.omega2.iter().filter(|&&l| l <= cut).count();
-            *s = s.truncated(keep);
+    PlateRitz::new(wall, a, b, clamped, p, flow_angle_deg).flutter_at_least(
+        wall,
+        flow_angle_deg,
+        n_modes,
+        min_strength,
+        trusted_fraction,
+    )
+}
+
+/// Undamped flutter of the shallow panel `g` (flow along x at ψ = `flow_angle_deg`), all edges
+/// clamped or all simply supported, as [`plate_flutter_at_least`] for a plate.
+pub fn curved_flutter_at_least(
+    wall: &Wall,
+    g: &PanelGeom,
+    clamped: bool,
+    p: usize,
+    flow_angle_deg: f64,
+    n_modes: Option<usize>,
+    min_strength: f64,
+    trusted_fraction: f64,
+) -> Option<Coalescence> {
+    PlateRitz::curved(wall, g, clamped, p, flow_angle_deg).flutter_at_least(
+        wall,
+        flow_angle_deg,
+        n_modes,
+        min_strength,
+        trusted_fraction,
+    )
+}
+
+/// The lowest `count` natural frequencies ω (rad/s, ascending) of the shallow panel `g`.
+pub fn curved_frequencies(
+    wall: &Wall,
+    g: &PanelGeom,
+    clamped: bool,
+    p: usize,
+    count: usize,
+) -> Vec<f64> {
+    // Shift-invert form: the in-plane modes of a thin curved panel lie 1e6–1e8 × ω1² above
+    // (round-off relative to them would swamp the lowest modes).
+    let r = PlateRitz::curved(wall, g, clamped, p, 0.0);
+    let (lam, _) = sym_gen_eig_lowest(&r.k, &r.m, count);
+    lam.iter().map(|&l| l.max(0.0).sqrt()).collect()
+}
+
+impl PlateRitz {
+    /// The search of [`plate_flutter_at_least`] on these matrices (assembled for
+    /// `flow_angle_deg`).
+    pub fn flutter_at_least(
+        &self,
+        wall: &Wall,
+        flow_angle_deg: f64,
+        n_modes: Option<usize>,
+        min_strength: f64,
+        trusted_fraction: f64,
+    ) -> Option<Coalescence> {
+        let (r, a, b) = (self, self.a, self.b);
+        let classes = r.symmetry_classes(wall, flow_angle_deg);
+        let mut systems: Vec<ModalFlutter> = classes
+            .iter()
+            .map(|idx| {
+                let (k, m, ka) = (select(&r.k, idx), select(&r.m, idx), select(&r.ka, idx));
+                ModalFlutter::new(&k, &m, &ka, n_modes)
+            })
+            .collect();
+        let mut all_w2: Vec<f64> = systems
+            .iter()
+            .flat_map(|s| s.omega2.iter().copied())
+            .collect();
+        all_w2.sort_by(f64::total_cmp);
+        if let Some(n) = n_modes {
+            // keep the lowest n modes overall
+            let cut = all_w2[n.min(all_w2.len()) - 1];
+            for s in systems.iter_mut() {
+                let keep = s.omega2.iter().filter(|&&l| l <= cut).count();
+                *s = s.truncated(keep);
+            }
+            all_w2.truncate(n);
         }
-        all_w2.truncate(n);
+        systems.retain(|s| !s.omega2.is_empty());
+        let psi = flow_angle_deg.to_radians();
+        let len = a * psi.cos().abs() + b * psi.sin().abs();
+        let beta_scale = wall.i0 * len * all_w2[0];
+        let trusted = (trusted_fraction * all_w2.len() as f64) as usize;
+        let omega2_trusted = all_w2.get(trusted).copied().unwrap_or(f64::INFINITY);
+        let best = systems
+            .iter()
+            .filter_map(|s| {
+                s.coalescence_at_least(N_COARSE, beta_scale, min_strength, omega2_trusted)
+            })
+            .min_by(|x, y| x.beta.total_cmp(&y.beta))?;
+        let below = all_w2
+            .iter()
+            .filter(|&&l| l < best.omega * best.omega)
+            .count();
+        Some(Coalescence {
+            pair: (below.saturating_sub(1), below),
+            ..best
+        })
     }
-    systems.retain(|s| !s.omega2.is_empty());
-    let psi = flow_angle_deg.to_radians();
-    let len = a * psi.cos().abs() + b * psi.sin().abs();
-    let beta_scale = wall.i0 * len * all_w2[0];
-    let trusted = (trusted_fraction * all_w2.len() as f64) as usize;
-    let omega2_trusted = all_w2.get(trusted).copied().unwrap_or(f64::INFINITY);
-    let best = systems
-        .iter()
-        .filter_map(|s| s.coalescence_at_least(N_COARSE, beta_scale, min_strength, omega2_trusted))
-        .min_by(|x, y| x.beta.total_cmp(&y.beta))?;
-    let below = all_w2
-        .iter()
-        .filter(|&&l| l < best.omega * best.omega)
-        .count();
-    Some(Coalescence {
-        pair: (below.saturating_sub(1), below),
-        ..best
-    })
 }
 
 /// (β_cr, ω_cr in rad/s) of the first coalescence at flow angle ψ (degrees from x), in the full
@@ -511,6 +619,49 @@ mod tests {
                 c6.omega * a * a * (rho * h / e2h3).sqrt(),
                 c6.pair
             );
+        }
+    }
+
+    /// Curved Ritz, simply supported cross-ply shallow panels (cylindrical and spherical,
+    /// R/a = 20, a/h = 100 and 1000, and a 10 × 5 cylindrical one at R/a = 2): the lowest
+    /// eight frequencies and β_cr against the double-Fourier solution of
+    /// [`super::super::ritz_panel`], a separate formulation (closed form per (m, n), Galerkin
+    /// over m). With 18 functions the frequencies agree to round-off (observed ≤ 6.4e-12;
+    /// 14 functions: ≤ 1.3e-6), β_cr to the modal truncation of the Ritz search (its lowest
+    /// 90 modes against every transverse mode of the Galerkin: observed ≤ 7.5e-4).
+    #[test]
+    fn curved_simply_supported_matches_double_fourier() {
+        use super::super::ritz_panel::{panel_flutter_at_least, panel_frequencies};
+        let as4 = |angles: &[f64], h: f64| {
+            Wall::from_plies(21e6, 1.4e6, 0.6e6, 0.3, 0.1475e-3, angles, h)
+        };
+        for g in [
+            PanelGeom::cylindrical(10.0, 10.0, 200.0),
+            PanelGeom::spherical(10.0, 10.0, 200.0),
+            PanelGeom::cylindrical(10.0, 5.0, 20.0),
+        ] {
+            for (angles, h) in [(&[0.0, 90.0][..], 0.1), (&[0.0, 90.0, 90.0, 0.0][..], 0.01)] {
+                let wall = as4(angles, h);
+                let exact = panel_frequencies(&wall, &g, 8, 24);
+                let r = curved_frequencies(&wall, &g, false, 18, 8);
+                let worst = r
+                    .iter()
+                    .zip(&exact)
+                    .map(|(x, e)| (x / e.0 - 1.0).abs())
+                    .fold(0.0f64, f64::max);
+                let (be, n, _) = panel_flutter_at_least(&wall, &g, 12, 20, 1e-4).unwrap();
+                let c =
+                    curved_flutter_at_least(&wall, &g, false, 18, 0.0, Some(90), 1e-4, 2.0 / 3.0)
+                        .unwrap();
+                println!(
+                    "{g:?} {angles:?} h {h}: ω worst {worst:.2e}; β {:.6e} {:?} vs {be:.6e} (n {n}): {:.2e}",
+                    c.beta,
+                    c.pair,
+                    c.beta / be - 1.0
+                );
+                assert!(worst < 1e-9, "{r:?} against {exact:?}");
+                assert!((c.beta / be - 1.0).abs() < 1e-3, "{} against {be}", c.beta);
+            }
         }
     }
 }

@@ -350,3 +350,207 @@ fn spherical_metric_matches_shallow_reference() {
         }
     }
 }
+
+/// The clamped panels checked against the curved Ritz solution
+/// (`reference::ritz_plate::curved_*`: Jacobi-polynomial Ritz for u, v, w with the same
+/// Sanders–Koiter kinematics on a flat metric with constant curvatures, its own lamination
+/// theory and coalescence search): the seed's four Table 5 panels (a = b = 10, R = 200,
+/// h = 0.01, [0/90] and [45/−45], cylindrical and — shallow — spherical) and a deeper,
+/// thicker 10 × 5 cylindrical panel (R = 20, h = 0.1, [0/90]s).
+/// (`spherical`, layup, h, b, R).
+const CLAMPED: [(bool, &[f64], f64, f64, f64); 5] = [
+    (false, &[0.0, 90.0], 0.01, A, R),
+    (false, &[45.0, -45.0], 0.01, A, R),
+    (true, &[0.0, 90.0], 0.01, A, R),
+    (true, &[45.0, -45.0], 0.01, A, R),
+    (false, &[0.0, 90.0, 90.0, 0.0], 0.1, 5.0, 20.0),
+];
+
+/// Ritz functions per field and direction of the clamped references: converged to ≤ 3e-6
+/// in β_cr and 1e-6 in the frequencies between 18 and 22 (measured on all five panels).
+const CLAMPED_P: usize = 18;
+
+/// A clamped panel of [`CLAMPED`] on the FE side: `shallow` spherical panels are the
+/// reference's doubly curved shallow panel, otherwise the exact sphere metric.
+fn clamped_panel(spherical: bool, shallow: bool, angles: &[f64], h: f64, b: f64, r: f64) -> Model {
+    let g = match (spherical, shallow) {
+        (false, _) => Geometry::CylindricalPanel {
+            length: A,
+            width: b,
+            radius: r,
+        },
+        (true, true) => Geometry::DoublyCurvedPanel {
+            length: A,
+            width: b,
+            radius_x: r,
+            radius_y: r,
+        },
+        (true, false) => Geometry::SphericalPanel {
+            length: A,
+            width: b,
+            radius: r,
+        },
+    };
+    Model::new(
+        g,
+        Laminate::from_angles(as4(), angles, h).unwrap(),
+        Boundary::all(EdgeCondition::Clamped),
+        ModelOptions::default(),
+    )
+    .unwrap()
+}
+
+fn clamped_reference(spherical: bool, angles: &[f64], h: f64, b: f64, r: f64) -> (Wall, PanelGeom) {
+    let m = as4();
+    let wall = Wall::from_plies(m.e1, m.e2, m.g12, m.nu12, m.rho, angles, h);
+    let g = if spherical {
+        PanelGeom::spherical(A, b, r)
+    } else {
+        PanelGeom::cylindrical(A, b, r)
+    };
+    (wall, g)
+}
+
+/// Clamped curved panels ([`CLAMPED`]), default meshes (17 × 17 for Table 5, 17 × 9 for the
+/// R = 20 panel): the lowest six frequencies against the curved Ritz. Observed: 1.1e-4,
+/// 1.4e-4, 1.2e-4, 2.4e-4 (Table 5), 3.8e-4 (R = 20); bicubic Hermite, O(h⁴): 2e-3. The
+/// exact sphere metric against the shallow reference adds the shallow-shell approximation
+/// (a/R = 0.05): within the same tolerance.
+#[test]
+fn clamped_panel_frequencies_match_ritz() {
+    use super::reference::ritz_plate::curved_frequencies;
+    for (spherical, angles, h, b, r) in CLAMPED {
+        let (wall, g) = clamped_reference(spherical, angles, h, b, r);
+        let rf = curved_frequencies(&wall, &g, true, CLAMPED_P, 6);
+        for shallow in if spherical {
+            vec![true, false]
+        } else {
+            vec![true]
+        } {
+            let fe = fe_frequencies(&clamped_panel(spherical, shallow, angles, h, b, r), 6);
+            let worst = fe
+                .iter()
+                .zip(&rf)
+                .map(|(f, x)| rel(*f, *x))
+                .fold(0.0f64, f64::max);
+            println!(
+                "clamped sph {spherical} (shallow {shallow}) {angles:?} h {h} R {r}: worst {worst:.2e}"
+            );
+            assert!(worst < 2e-3, "FE {fe:?} Ritz {rf:?}");
+        }
+    }
+}
+
+/// Clamped curved panels ([`CLAMPED`]): the FE's default flutter search (default mesh,
+/// mode-count loop) against the curved Ritz's first coalescence of strength ≥ 1e-4 among the
+/// lowest 2/3 of its lowest 90 modes (the core's `min_strength` and `trusted_fraction`),
+/// within 0.5 %, the same pair. Observed: −0.08 %, +0.13 %, −0.02 %, +0.41 % (the shallow
+/// spherical [45/−45]: +0.09 % on 24 × 24), −0.03 %. The exact sphere metric (the seed's
+/// spherical cases) on its default mesh: −0.008 % and +0.57 % (its weak modes 2–3, strength
+/// 9e-4: the runner's mesh check takes it to +0.17 % on 39 × 39; that is tested through the
+/// case files, `panel::table5_cases_match_the_curved_ritz` in the sweep crate).
+#[test]
+fn clamped_panel_flutter_matches_ritz() {
+    use super::reference::ritz_plate::curved_flutter_at_least;
+    for (spherical, angles, h, b, r) in CLAMPED {
+        let (wall, g) = clamped_reference(spherical, angles, h, b, r);
+        let c = curved_flutter_at_least(&wall, &g, true, CLAMPED_P, 0.0, Some(90), 1e-4, 2.0 / 3.0)
+            .unwrap();
+        for shallow in if spherical {
+            vec![true, false]
+        } else {
+            vec![true]
+        } {
+            let fl = fe_flutter(&clamped_panel(spherical, shallow, angles, h, b, r));
+            let beta = fl.beta_cr.unwrap();
+            println!(
+                "clamped sph {spherical} (shallow {shallow}) {angles:?} h {h} R {r}: FE {beta:.6e} {:?}, Ritz {:.6e} {:?}: {:+.3} %",
+                fl.coalescing_modes,
+                c.beta,
+                c.pair,
+                100.0 * (beta / c.beta - 1.0)
+            );
+            assert!(rel(beta, c.beta) < 5e-3, "FE {beta} Ritz {}", c.beta);
+            assert_eq!(fl.coalescing_modes, Some((c.pair.0 + 1, c.pair.1 + 1)));
+        }
+    }
+}
+
+/// Convergence study of the clamped references (18, 22 functions; the [(±45)]s R = 20 panel's
+/// weak pair 9–10 is not settled in p: 521.6, 521.2, none) and the FE on the default and a
+/// 24-element mesh (slow: run with `cargo test --release -p aeroshell --test main --
+/// panels::clamped_ritz_study --ignored --nocapture`).
+#[test]
+#[ignore]
+fn clamped_ritz_study() {
+    use super::reference::ritz_plate::{curved_flutter_at_least, curved_frequencies};
+    for (cyl, angles, h, b, r) in [
+        (true, &[0.0, 90.0][..], 0.01, 10.0, 200.0),
+        (true, &[45.0, -45.0][..], 0.01, 10.0, 200.0),
+        (false, &[0.0, 90.0][..], 0.01, 10.0, 200.0),
+        (false, &[45.0, -45.0][..], 0.01, 10.0, 200.0),
+        (true, &[0.0, 90.0, 90.0, 0.0][..], 0.1, 5.0, 20.0),
+        (true, &[45.0, -45.0, -45.0, 45.0][..], 0.1, 5.0, 20.0),
+    ] {
+        let m = as4();
+        let wall = Wall::from_plies(m.e1, m.e2, m.g12, m.nu12, m.rho, angles, h);
+        let g = if cyl {
+            PanelGeom::cylindrical(A, b, r)
+        } else {
+            PanelGeom::spherical(A, b, r)
+        };
+        let t = std::time::Instant::now();
+        for p in [14, CLAMPED_P, 22] {
+            let f = curved_frequencies(&wall, &g, true, p, 6);
+            let c = curved_flutter_at_least(&wall, &g, true, p, 0.0, Some(90), 1e-4, 2.0 / 3.0);
+            println!(
+                "{cyl} {angles:?} h {h} b {b} R {r} p {p}: ω {:?} β {:?} ({:.1} s)",
+                f.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>(),
+                c.map(|c| (c.beta, c.pair)),
+                t.elapsed().as_secs_f64()
+            );
+        }
+        let geo = if cyl {
+            Geometry::CylindricalPanel {
+                length: A,
+                width: b,
+                radius: r,
+            }
+        } else {
+            Geometry::DoublyCurvedPanel {
+                length: A,
+                width: b,
+                radius_x: r,
+                radius_y: r,
+            }
+        };
+        for mesh in [None, Some(24)] {
+            let model = Model::new(
+                geo,
+                Laminate::from_angles(as4(), angles, h).unwrap(),
+                Boundary::all(EdgeCondition::Clamped),
+                ModelOptions {
+                    nx: mesh,
+                    ny: mesh.map(|n| (n as f64 * b / A).round() as usize),
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+            let fl = fe_flutter(&model);
+            println!(
+                "   FE {:?}: ω {:?} β {:?} modes {:?} strength {:?} N {} conv {}",
+                (model.mesh().x.len() - 1, model.mesh().y.len() - 1),
+                fl.frequencies
+                    .iter()
+                    .take(6)
+                    .map(|x| format!("{x:.4}"))
+                    .collect::<Vec<_>>(),
+                fl.beta_cr,
+                fl.coalescing_modes,
+                fl.strength,
+                fl.info.modes_used,
+                fl.info.converged
+            );
+        }
+    }
+}

@@ -5,6 +5,7 @@ mod cylinder;
 mod determinism;
 mod errors;
 mod fuzz;
+mod panel;
 mod plate;
 mod resume;
 mod support;
