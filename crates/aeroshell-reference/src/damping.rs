@@ -9,6 +9,9 @@
 //!   [`TwoDof::vanishing_damping_limit`]).
 //! - [`vanishing_damping_limit`]: N modes, C = ε D with ε → 0, by first-order
 //!   perturbation of the undamped roots (left and right eigenvectors of Ω² + β K).
+//! - [`proportional_boundary`]: N modes, C = g(β) I (mass-proportional damping, the
+//!   piston-theory μ on a wall whose only inertia is transverse), exactly from the
+//!   eigenvalues of Ω² + β K alone.
 
 use faer::Mat;
 
@@ -170,4 +173,59 @@ pub fn vanishing_damping_limit(
         })
     };
     first_failure(ok, beta_max, steps)
+}
+
+/// First β in (0, `beta_max`] at which s² q + g(β) s q + (Ω² + β K) q = 0 has a root with
+/// Re s ≥ 0, for damping proportional to the (modal, unit) mass, C = g I, g > 0.
+///
+/// With C = g I the system decouples on the eigenvectors of A = Ω² + β K: each eigenvalue
+/// λ = a + i b of A gives s² + g s + λ = 0, s = (−g ± √(g² − 4λ))/2. With
+/// √(g² − 4λ) = p + i q (p ≥ 0): p² − q² = g² − 4a, p q = −2b, and Re s ≥ 0 iff p ≥ g,
+/// i.e. iff b² ≥ g² a (a real λ ≤ 0 is divergence). So the boundary is the first β where
+/// some eigenvalue of A has (Im λ)² ≥ g(β)² Re λ: no companion form, no damped
+/// eigenproblem. Scan of `steps` steps, then bisection.
+pub fn proportional_boundary(
+    omega2: &[f64],
+    k: &Mat<f64>,
+    g: impl Fn(f64) -> f64,
+    beta_max: f64,
+    steps: usize,
+) -> Option<f64> {
+    let n = omega2.len();
+    let ok = |beta: f64| -> bool {
+        let a = Mat::from_fn(n, n, |i, j| {
+            beta * k[(i, j)] + if i == j { omega2[i] } else { 0.0 }
+        });
+        let g2 = g(beta).powi(2);
+        super::numerics::eigenvalues_seq(&a)
+            .iter()
+            .all(|l| l.re > 0.0 && l.im * l.im < g2 * l.re)
+    };
+    first_failure(ok, beta_max, steps)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// [`proportional_boundary`] on two modes against the Routh–Hurwitz boundary of the
+    /// closed-form quartic with c1 = c2 = g (both scans of 4096 steps and bisections to the
+    /// last bit): the same β to 1e-12.
+    #[test]
+    fn proportional_boundary_matches_routh_hurwitz() {
+        for k in [[[0.0, 1.0], [-1.0, 0.0]], [[0.3, 1.0], [-0.8, -0.4]]] {
+            for g in [0.01, 0.1, 1.0] {
+                let sys = TwoDof {
+                    omega2: [1.0, 6.25],
+                    k,
+                    c: [g, g],
+                };
+                let beta_max = 20.0;
+                let rh = sys.hurwitz_boundary(beta_max).unwrap();
+                let km = Mat::from_fn(2, 2, |i, j| k[i][j]);
+                let p = proportional_boundary(&sys.omega2, &km, |_| g, beta_max, 4096).unwrap();
+                assert!((p / rh - 1.0).abs() < 1e-12, "g {g}: {p} vs {rh}");
+            }
+        }
+    }
 }

@@ -1,7 +1,7 @@
 //! Flutter boundaries of plates against the literature and independent Ritz solutions.
 
 use super::reference::Wall;
-use super::reference::damping::{TwoDof, vanishing_damping_limit};
+use super::reference::damping::{TwoDof, proportional_boundary, vanishing_damping_limit};
 use super::reference::ritz_plate::plate_flutter;
 use super::support::*;
 use aeroshell::flutter::{
@@ -228,6 +228,90 @@ fn damped_boundary_tends_to_undamped() {
         rel(undamped + last, undamped) < 1e-3,
         "mu = 1e-6 still {last} above"
     );
+}
+
+/// Aerodynamic damping on whole plates: the FE's damped boundary (companion-form roots on
+/// its modal basis, default options) against the Ritz plate's, computed another way: on a
+/// wall whose only inertia is transverse (B = 0, so the Ritz keeps w alone) piston theory's
+/// C = μ ∫ N Nᵀ is (μ/i0) M, and s² + g s + λ = 0 on each eigenvalue λ of Ω² + β K̄a gives
+/// the boundary where (Im λ)² = g² Re λ (`reference::damping::proportional_boundary`, its
+/// own scan and bisection). The SS isotropic and the clamped [(0/90)2]s boron–epoxy square
+/// plates (8 × 8), μ = g i0 at g = 0.1 and 1 × ω1, and μ growing with β (`mach`,
+/// `velocity`: g = β (M² − 2)/((M² − 1) V i0), M = 2, V chosen so that g = ω1/2 at the
+/// undamped β_cr). Tolerance 0.5 % (the mesh and modal errors of the undamped boundary:
+/// Ritz 12² functions, lowest 40 modes); observed −0.10, −0.20, −0.16 % (SS; undamped
+/// −0.07 %) and +0.07 % (clamped), and every damped boundary is above the undamped one.
+#[test]
+fn damped_plates_match_the_ritz_proportional_boundary() {
+    use super::reference::numerics::ModalFlutter;
+    use super::reference::ritz_plate::PlateRitz;
+    let boron = boron_epoxy();
+    for (name, lam, wall, edge) in [
+        (
+            "SS isotropic",
+            Laminate::single(alu(), 0.1).unwrap(),
+            Wall::isotropic(1.0e7, 0.3, 2.5e-4, 0.1),
+            EdgeCondition::SimplySupported,
+        ),
+        (
+            "clamped [(0/90)2]s boron",
+            Laminate::from_layup(boron.clone(), "[(0/90)2]s", 0.1, &[]).unwrap(),
+            Wall::from_plies(
+                boron.e1,
+                boron.e2,
+                boron.g12,
+                boron.nu12,
+                boron.rho,
+                &[0.0, 90.0, 0.0, 90.0, 90.0, 0.0, 90.0, 0.0],
+                0.1,
+            ),
+            EdgeCondition::Clamped,
+        ),
+    ] {
+        let clamped = edge == EdgeCondition::Clamped;
+        let ritz = PlateRitz::new(&wall, 10.0, 10.0, clamped, 12, 0.0);
+        assert_eq!(ritz.fields.len(), 1, "the Ritz keeps w alone");
+        let sys = ModalFlutter::new(&ritz.k, &ritz.m, &ritz.ka, Some(40));
+        let omega1 = sys.omega2[0].sqrt();
+        let model = square_plate(lam, edge, 8);
+        let opts = FlutterOptions::default();
+        let undamped = model
+            .flutter(&Flow::default(), &opts)
+            .unwrap()
+            .beta_cr
+            .unwrap();
+        let (mach, i0) = (2.0, wall.i0);
+        let factor = (mach * mach - 2.0) / (mach * mach - 1.0);
+        // V such that g = ω1/2 at the undamped β_cr: β factor / (V i0) = ω1 / 2.
+        let velocity = undamped * factor / (i0 * 0.5 * omega1);
+        let cases: [(AeroDamping, Box<dyn Fn(f64) -> f64>); 3] = [
+            (
+                AeroDamping::Mu(0.1 * omega1 * i0),
+                Box::new(move |_| 0.1 * omega1),
+            ),
+            (AeroDamping::Mu(omega1 * i0), Box::new(move |_| omega1)),
+            (
+                AeroDamping::MachVelocity { mach, velocity },
+                Box::new(move |b| b * factor / (velocity * i0)),
+            ),
+        ];
+        for (damping, g) in cases {
+            let flow = Flow {
+                damping: Some(damping),
+                ..Default::default()
+            };
+            let fe = model.flutter(&flow, &opts).unwrap().damped.unwrap();
+            let fe = fe.beta.unwrap();
+            let reference =
+                proportional_boundary(&sys.omega2, &sys.kabar, g, 4.0 * undamped, 4096).unwrap();
+            println!(
+                "{name}, {damping:?}: FE {fe:.6e}, Ritz {reference:.6e} ({:+.3} %), undamped {undamped:.6e}",
+                100.0 * (fe / reference - 1.0)
+            );
+            assert!(rel(fe, reference) < 5e-3, "FE {fe} Ritz {reference}");
+            assert!(fe > undamped, "damped {fe} not above undamped {undamped}");
+        }
+    }
 }
 
 /// Modal truncation against the full-order system on a small mesh.

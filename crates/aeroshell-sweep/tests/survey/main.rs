@@ -4,9 +4,10 @@
 //! check's tolerance) or flagged: `mesh_converged` or `mode_count_converged` false.
 //!
 //! Slow (minutes), so not in the default run; it runs with
-//!   cargo test --release -p aeroshell-sweep --test survey -- --ignored [plates|panels|shells]
+//!   cargo test --release -p aeroshell-sweep --test survey -- --ignored [plates|panels|clamped_panels|shells]
 //! (`harness = false`: its own `main`, which does nothing without `--ignored`).
 
+mod clamped_panels;
 mod panels;
 mod plates;
 mod shells;
@@ -144,6 +145,9 @@ fn main() {
     }
     if only("panels") {
         panels::survey(&mut tally);
+    }
+    if only("clamped_panels") {
+        clamped_panels::survey(&mut tally);
     }
     if only("shells") {
         shells::survey(&mut tally);

@@ -1,0 +1,118 @@
+//! Clamped curved panels against the curved-panel Ritz solution
+//! (`aeroshell_reference::ritz_plate::curved_*`: Jacobi polynomials for u, v, w,
+//! Sanders–Koiter on the flat metric with constant curvatures, any laminate; β_cr its
+//! first coalescence of strength at least the core's `min_strength` among the lowest
+//! `trusted_fraction` of its 90 lowest modes): 64 panels of the seed's Table 5 AS4
+//! graphite–epoxy, a = 10 along the flow, layups [0/90]s, [0/90] (B ≠ 0), [45/−45]s and
+//! [45/−45] (B16, B26 ≠ 0), h = 0.1 and 0.02, R = 20 and 200, b = 5 and 10; cylindrical
+//! (axis along the flow) and doubly curved with R1 = R2 = R. A reference whose β_cr moves
+//! by more than 0.1 % between 18 and 22 functions per field and direction is not used
+//! (thin, deep panels carry up to ≈ 9 half-waves across).
+
+use super::{Orthotropic, Tally, floats, run};
+use aeroshell::flutter::FlutterOptions;
+use aeroshell_reference::ritz_panel::PanelGeom;
+use aeroshell_reference::ritz_plate::curved_flutter_at_least;
+
+/// The seed's Table 5 AS4 graphite–epoxy.
+const AS4: Orthotropic = Orthotropic {
+    name: "as4",
+    e1: 21e6,
+    e2: 1.4e6,
+    g12: 0.6e6,
+    nu12: 0.3,
+    rho: 0.1475e-3,
+};
+const A: f64 = 10.0;
+/// Widths of each panel's sweep.
+const WIDTHS: [f64; 2] = [5.0, 10.0];
+/// Ritz functions per field and direction, and the check of convergence in them.
+const P: [usize; 2] = [18, 22];
+/// Modes of the Ritz search.
+const MODES: usize = 90;
+
+/// Ply angles, bottom first.
+fn layups() -> [(&'static str, Vec<f64>); 4] {
+    [
+        ("[0/90]s", vec![0.0, 90.0, 90.0, 0.0]),
+        ("[0/90]", vec![0.0, 90.0]),
+        ("[45/-45]s", vec![45.0, -45.0, -45.0, 45.0]),
+        ("[45/-45]", vec![45.0, -45.0]),
+    ]
+}
+
+/// The case: the clamped panel of plies `angles`, thickness `h`, radius `r`, swept over
+/// the widths.
+fn case(angles: &[f64], h: f64, r: f64, spherical: bool) -> String {
+    let geometry = if spherical {
+        format!("kind = \"doubly_curved_panel\"\nradius_x = {r:.1}\nradius_y = {r:.1}")
+    } else {
+        format!("kind = \"cylindrical_panel\"\nradius = {r:.1}")
+    };
+    format!(
+        r#"
+title = "survey clamped panel"
+{tables}[geometry]
+{geometry}
+length = {A:.1}
+width = 10.0
+[boundary]
+edges = "clamped"
+[aero]
+[sweep]
+"geometry.width" = [{widths}]
+"#,
+        tables = AS4.tables(angles, h),
+        widths = floats(&WIDTHS),
+    )
+}
+
+/// Runs the survey, adding its points to `tally`.
+pub fn survey(tally: &mut Tally) {
+    let o = FlutterOptions::default();
+    for spherical in [false, true] {
+        for (name, angles) in &layups() {
+            for h in [0.1, 0.02] {
+                let wall = AS4.wall(angles, h);
+                for r in [20.0, 200.0] {
+                    for p in &run(&case(angles, h, r, spherical)) {
+                        let b = p.params.get("geometry.width").unwrap();
+                        let g = if spherical {
+                            PanelGeom::spherical(A, b, r)
+                        } else {
+                            PanelGeom::cylindrical(A, b, r)
+                        };
+                        let kind = if spherical {
+                            "doubly curved"
+                        } else {
+                            "cylindrical"
+                        };
+                        let label = format!("clamped {kind} {name} h {h} R {r} {A}×{b}");
+                        let beta = P.map(|n| {
+                            curved_flutter_at_least(
+                                &wall,
+                                &g,
+                                true,
+                                n,
+                                0.0,
+                                Some(MODES),
+                                o.min_strength,
+                                o.trusted_fraction,
+                            )
+                            .map(|c| c.beta)
+                        });
+                        match beta {
+                            [Some(x), Some(y)] if ((y - x) / y).abs() < 1e-3 => {
+                                tally.add(&label, p, y)
+                            }
+                            _ => {
+                                println!("{label}: reference not converged in p: {beta:?}");
+                                tally.skip(&label, p)
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
