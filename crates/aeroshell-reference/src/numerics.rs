@@ -376,11 +376,10 @@ impl ModalFlutter {
     /// `FlutterOptions::min_strength` leaves weaker ones out of β_cr) whose pair lies
     /// below `omega2_trusted` (a truncated basis's top modes coalesce as artefacts: the
     /// core's `trusted_fraction`; eigenvalues above it are left out of the search): as
-    /// [`ModalFlutter::coalescence_guided`], then past each weaker one, out of its
-    /// complex interval in steps of 0.1 %, marching on to the next. `None` if a weak
-    /// pair is still complex 20 % further on: without tracking the pair, a new
-    /// coalescence cannot be told from that pair growing stronger (the core keeps such
-    /// a pair out of β_cr however it grows: README, the search's strength limitation).
+    /// [`ModalFlutter::coalescence_guided`] while the first one qualifies; past a weaker
+    /// one the march goes on pair by pair ([`ModalFlutter::coalescence_tracked`]), so a
+    /// coalescence that opens while the weak pair is still complex is found. `None` if
+    /// nothing qualifies below 1e10 `beta_scale`.
     pub fn coalescence_at_least(
         &self,
         n_coarse: usize,
@@ -393,21 +392,107 @@ impl ModalFlutter {
             kabar: self.kabar.clone(),
             ignore_above: omega2_trusted.min(self.ignore_above),
         };
-        let mut c = this.coalescence_guided(n_coarse, beta_scale)?;
-        loop {
-            let strong = min_strength <= 0.0 || this.strength(&c) >= min_strength;
-            if strong && c.omega * c.omega < omega2_trusted {
-                return Some(c);
+        let c = this.coalescence_guided(n_coarse, beta_scale)?;
+        let qualifies = |c: &Coalescence| {
+            (min_strength <= 0.0 || this.strength(c) >= min_strength)
+                && c.omega * c.omega < omega2_trusted
+        };
+        if qualifies(&c) {
+            return Some(c);
+        }
+        this.coalescence_tracked(c.beta * (1.0 + 1e-6), 1e10 * beta_scale, &qualifies)
+    }
+
+    /// The complex pairs of `e` (one eigenvalue of each conjugate pair, Im > 0).
+    fn complex_pairs(e: &[faer::c64]) -> Vec<faer::c64> {
+        e.iter()
+            .copied()
+            .filter(|z| z.im > COMPLEX_TOL * z.norm())
+            .collect()
+    }
+
+    /// Squared relative gaps of the adjacent real eigenvalues of `e` (ascending).
+    fn real_gaps(e: &[faer::c64]) -> Vec<f64> {
+        let mut re: Vec<f64> = e
+            .iter()
+            .filter(|z| z.im.abs() <= COMPLEX_TOL * z.norm())
+            .map(|z| z.re)
+            .collect();
+        re.sort_by(f64::total_cmp);
+        re.windows(2)
+            .map(|w| ((w[1] - w[0]) / (w[1].abs() + w[0].abs())).powi(2))
+            .collect()
+    }
+
+    /// The first coalescence above `beta_start` that `accept`s, tracking pairs: the march
+    /// counts the complex pairs, so a pair that opens while others are complex is seen
+    /// (the plain march stops at the first complex eigenvalue). Steps as
+    /// [`ModalFlutter::coalescence_from`] on the real eigenvalues' gaps (at least 0.1 %,
+    /// at most 10 % of β); a step where the count grows is bisected to 1e-7 on "more
+    /// pairs complex than at its start"; the new pair is the complex one at the top of
+    /// the bracket farthest (in Re λ) from those at its bottom, and the coalescence is
+    /// reported at its onset with ω = √Re λ of that pair. Rejected ones are marched past.
+    /// A pair closing and another opening within one step are not told apart.
+    pub fn coalescence_tracked(
+        &self,
+        beta_start: f64,
+        beta_max: f64,
+        accept: &dyn Fn(&Coalescence) -> bool,
+    ) -> Option<Coalescence> {
+        let mut lo = beta_start;
+        let mut e_lo = self.eigs(lo);
+        let mut hi = lo * 1.001;
+        while hi <= beta_max {
+            let e_hi = self.eigs(hi);
+            let n_lo = Self::complex_pairs(&e_lo).len();
+            if Self::complex_pairs(&e_hi).len() > n_lo {
+                let (mut a, mut b) = (lo, hi);
+                let (mut e_a, mut e_b) = (e_lo.clone(), e_hi.clone());
+                while b - a > 1e-7 * b {
+                    let mid = 0.5 * (a + b);
+                    let e = self.eigs(mid);
+                    if Self::complex_pairs(&e).len() > n_lo {
+                        (b, e_b) = (mid, e);
+                    } else {
+                        (a, e_a) = (mid, e);
+                    }
+                }
+                let below = Self::complex_pairs(&e_a);
+                let new = Self::complex_pairs(&e_b).into_iter().max_by(|x, y| {
+                    let d = |z: &faer::c64| {
+                        below
+                            .iter()
+                            .map(|w| (w.re - z.re).abs())
+                            .fold(f64::INFINITY, f64::min)
+                    };
+                    d(x).total_cmp(&d(y))
+                })?;
+                let c = Coalescence {
+                    beta: 0.5 * (a + b),
+                    omega: new.re.max(0.0).sqrt(),
+                    pair: (0, 0),
+                };
+                if accept(&c) {
+                    return Some(c);
+                }
+                (lo, e_lo) = (b, e_b);
+                hi = lo * 1.001;
+                continue;
             }
-            let mut b = c.beta * 1.001;
-            while this.is_complex(b) {
-                b *= 1.001;
-                if b > 1.2 * c.beta {
-                    return None;
+            let (g_lo, g_hi) = (Self::real_gaps(&e_lo), Self::real_gaps(&e_hi));
+            let mut dist = f64::INFINITY;
+            if g_lo.len() == g_hi.len() {
+                for (x, y) in g_lo.iter().zip(&g_hi) {
+                    if y < x {
+                        dist = dist.min(y * (hi - lo) / (x - y));
+                    }
                 }
             }
-            c = this.coalescence_from(b, b, 1e-3, 1e10 * beta_scale)?;
+            let step = (0.5 * dist).min(0.1 * hi).max(1e-3 * hi);
+            (lo, e_lo) = (hi, e_hi);
+            hi += step;
         }
+        None
     }
 
     /// Signed closeness of the coalescing pair near `center` (the real part of the pair once

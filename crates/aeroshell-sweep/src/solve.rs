@@ -316,9 +316,9 @@ const PURITY_MIN: f64 = 0.99999;
 /// on a strip), one shared model and basis ladder per mesh, until the last change of
 /// β_cr is within 0.5 % and no larger than the change before it (so three meshes at
 /// least); at most three refinements and 64 × 64 elements. The last mesh's result is
-/// reported, with the history; strong coalescences (the classical plate and shell
-/// boundaries, converged on the default meshes: `crates/aeroshell/tests/`) are not
-/// checked along the generator.
+/// reported, with the history. Strong coalescences (the classical plate and shell
+/// boundaries, converged on the default meshes: `crates/aeroshell/tests/`) are
+/// confirmed on one refinement (below).
 ///
 /// On a strip exact for its wall a point is also checked, in the circumferential mesh,
 /// when its modes up to β_cr's pair are not pure harmonics of n (share below
@@ -335,12 +335,24 @@ const PURITY_MIN: f64 = 0.99999;
 /// strong pair 6–8 at 100 modes, unconverged, +8 % against Ritz; on 30 and 45 axial
 /// elements a weak pair 29–30 comes first, converged in the mode count, within 0.5 %).
 ///
+/// Every other point with a boundary (a strong β_cr, pure modes) is *confirmed* on the
+/// first refinement (along the generator on a strip): where that mesh agrees within
+/// 0.5 % it is settled, otherwise it goes on as a weak one. A strong β_cr can be wrong
+/// on the default mesh because a weak pair below it does not coalesce there, or only
+/// negligibly: thin clamped curved panels of the survey against the curved-panel Ritz —
+/// a [0/90] cylindrical panel (a = b = 10, R = 200, h = 0.02) strong pair 2–4 at 3.286
+/// on its 12 × 12 default, +6 % (18 × 18 shows weak pair 7–8 at 3.102, the Ritz 3.099);
+/// a [45/−45] shallow spherical one (10 × 5, R = 200, h = 0.1) strong 1–2 at 733 on
+/// 16 × 8, +95 %, its pair 10–11 negligible there (7e-5) and at 375.6 in the Ritz.
+///
 /// The check runs one refinement at a time across all groups of a sweep
 /// ([`solve_points`]), so that the cores share each level's solves rather than wait on
 /// one group's chain of finer meshes.
 struct MeshCheck {
     /// Weak, or a mode-count loop that did not settle: checked along the generator.
     weak: Vec<bool>,
+    /// Strong and pure: confirmed by the first refinement alone when it agrees.
+    confirm: Vec<bool>,
     /// Aliased modes (on this or a finer mesh): checked around the circumference.
     impure: Vec<bool>,
     /// The points checked, in group order.
@@ -388,10 +400,14 @@ impl MeshCheck {
             })
             .collect();
         let impure: Vec<bool> = outcomes.iter().map(aliased).collect();
+        let confirm: Vec<bool> = (0..outcomes.len())
+            .map(|k| solved_ok(&outcomes[k]) && !weak[k] && !impure[k])
+            .collect();
         let checked: Vec<usize> = (0..outcomes.len())
-            .filter(|&k| weak[k] || impure[k])
+            .filter(|&k| weak[k] || impure[k] || confirm[k])
             .collect();
         Self {
+            confirm,
             history: outcomes.iter().map(|o| vec![step_record(o)]).collect(),
             agreed: vec![false; outcomes.len()],
             todo: checked.clone(),
@@ -428,7 +444,7 @@ impl MeshCheck {
             nx = (3 * nx).div_ceil(2);
             ny = (3 * ny).div_ceil(2);
         } else {
-            if self.todo.iter().any(|&k| self.weak[k]) {
+            if self.todo.iter().any(|&k| self.weak[k] || self.confirm[k]) {
                 nx = (3 * nx).div_ceil(2);
             }
             // Even, so that a quarter-wave strip stays one (4, 6, 10, 16; 8, 12, 18, 28).
@@ -493,6 +509,9 @@ impl MeshCheck {
                     let (last, prev) = (change(b, c), change(a, b));
                     last <= MESH_TOLERANCE && last <= prev
                 }
+                // A strong point is confirmed by one finer mesh; one that moved goes on
+                // under the three-mesh rule.
+                [a, b] if self.confirm[k] => change(a, b) <= MESH_TOLERANCE,
                 _ => false,
             };
             outcomes[k] = o;

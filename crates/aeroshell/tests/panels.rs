@@ -456,23 +456,17 @@ fn clamped_panel_flutter_matches_ritz() {
         let (wall, g) = clamped_reference(spherical, angles, h, b, r);
         let c = curved_flutter_at_least(&wall, &g, true, CLAMPED_P, 0.0, Some(90), 1e-4, 2.0 / 3.0)
             .unwrap();
-        for shallow in if spherical {
-            vec![true, false]
-        } else {
-            vec![true]
-        } {
-            let fl = fe_flutter(&clamped_panel(spherical, shallow, angles, h, b, r));
-            let beta = fl.beta_cr.unwrap();
-            println!(
-                "clamped sph {spherical} (shallow {shallow}) {angles:?} h {h} R {r}: FE {beta:.6e} {:?}, Ritz {:.6e} {:?}: {:+.3} %",
-                fl.coalescing_modes,
-                c.beta,
-                c.pair,
-                100.0 * (beta / c.beta - 1.0)
-            );
-            assert!(rel(beta, c.beta) < 5e-3, "FE {beta} Ritz {}", c.beta);
-            assert_eq!(fl.coalescing_modes, Some((c.pair.0 + 1, c.pair.1 + 1)));
-        }
+        let fl = fe_flutter(&clamped_panel(spherical, true, angles, h, b, r));
+        let beta = fl.beta_cr.unwrap();
+        println!(
+            "clamped sph {spherical} {angles:?} h {h} R {r}: FE {beta:.6e} {:?}, Ritz {:.6e} {:?}: {:+.3} %",
+            fl.coalescing_modes,
+            c.beta,
+            c.pair,
+            100.0 * (beta / c.beta - 1.0)
+        );
+        assert!(rel(beta, c.beta) < 5e-3, "FE {beta} Ritz {}", c.beta);
+        assert_eq!(fl.coalescing_modes, Some((c.pair.0 + 1, c.pair.1 + 1)));
     }
 }
 

@@ -175,7 +175,7 @@ fn coalescing_modes_are_those_of_beta_cr_not_of_an_earlier_negligible_crossing()
 /// 1–2 at β* ≈ 223.4. The check re-solves the weak point on 12 × 12 and 18 × 18, stops
 /// where two meshes agree within 0.5 %, and reports the last, within 0.5 % of a 24 × 24
 /// solution; `converge = false` keeps the default mesh's value, a given mesh is not
-/// checked, nor is a strong β_cr (the [0/90]s plate).
+/// checked, and a strong β_cr (the [0/90]s plate) is confirmed by one refinement.
 #[test]
 fn weak_coalescences_are_checked_on_finer_meshes() {
     let base = T300_PLATE;
@@ -210,11 +210,13 @@ fn weak_coalescences_are_checked_on_finer_meshes() {
     let src = base.replace("[45/-45]s", "[0/90]s");
     let cross = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();
     let p = &cross.points[0];
-    assert!(
-        p.strength.unwrap() >= 1e-2 && p.mesh_history.is_none(),
-        "{p:?}"
-    );
-    assert_eq!((p.mesh_nx, p.mesh_ny), (8, 8));
+    assert!(p.strength.unwrap() >= 1e-2, "{p:?}");
+    // A strong β_cr is confirmed on the first refinement alone, which agrees.
+    let history = p.mesh_history.clone().unwrap();
+    let meshes: Vec<(usize, usize)> = history.iter().map(|s| (s.nx, s.ny)).collect();
+    assert_eq!(meshes, [(8, 8), (12, 12)], "{history:?}");
+    assert_eq!(p.mesh_converged, Some(true));
+    assert!((b(&history[1]) / b(&history[0]) - 1.0).abs() <= 5e-3);
 }
 
 /// A fixed `modes.count` runs no mode-count loop: `mode_count_converged` is null (the
