@@ -182,9 +182,10 @@ def run_case(case: CaseLike, threads: int | None = 1, progress: bool = False) ->
     """Solves every point of a case (its sweep, or the one analysis) on ``threads`` worker
     threads (default 1: the unit of work to hand to dask or multiprocessing; ``None``: every
     core). A point that fails carries its reason in ``status``; only an invalid case raises.
-    On plates and panels with the default mesh, a point whose β_cr is a weak coalescence
-    is solved again on finer meshes until two agree within 0.5 % (``mesh_history``,
-    ``mesh_converged``; ``[mesh] converge = false`` turns it off)."""
+    With the default mesh, a point whose β_cr is a weak coalescence is solved again on
+    finer meshes until β_cr settles within 0.5 %, and a strong β_cr is confirmed on one
+    finer mesh (``mesh_history``, ``mesh_converged``; ``[mesh] converge = false`` turns it
+    off)."""
     c = Case.of(case)
     return SweepResult._from_json(_native.run_case(c._case, threads, progress))
 

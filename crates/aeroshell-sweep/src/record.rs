@@ -62,8 +62,9 @@ pub struct PointRecord {
     pub mode_count_converged: Option<bool>,
     /// β_cr against mode count.
     pub mode_count_history: Option<Vec<ModeCountRecord>>,
-    /// Whether β_cr agreed within 0.5 % on the last two meshes of the mesh-convergence
-    /// check (null: not checked: a strong coalescence with pure harmonics, a given mesh).
+    /// Whether β_cr settled in the mesh-convergence check: within 0.5 % on the last two
+    /// meshes (a weak coalescence: three meshes at least; a strong one of pure modes:
+    /// confirmed by one finer mesh). Null: not checked (no boundary, a given mesh).
     pub mesh_converged: Option<bool>,
     /// β_cr on each mesh of the check, the last one reported (null: not checked).
     pub mesh_history: Option<Vec<MeshStepRecord>>,

@@ -7,7 +7,11 @@
 //! [45/−45] (B16, B26 ≠ 0), h = 0.1 and 0.02, R = 20 and 200, b = 5 and 10; cylindrical
 //! (axis along the flow) and doubly curved with R1 = R2 = R. A reference whose β_cr moves
 //! by more than 0.1 % between 18 and 22 functions per field and direction is not used
-//! (thin, deep panels carry up to ≈ 9 half-waves across).
+//! (thin, deep panels carry up to ≈ 9 half-waves across), nor one whose β_cr moves when
+//! `min_strength` is taken 10 % lower or higher: its first coalescence's strength sits
+//! at the threshold, where β_cr jumps (a [45/−45] shallow spherical 10 × 5 panel, R = 200,
+//! h = 0.1: pair 10–11 of strength 1.002e-4 in the Ritz at 375.5; the FE's 9.7e-5 and
+//! 9.96e-5 on 24 × 12 and 32 × 16, 1.002e-4 on 48 × 24, so β_cr 733 or 375.5).
 
 use super::{Orthotropic, Tally, floats, run};
 use aeroshell::flutter::FlutterOptions;
@@ -101,9 +105,35 @@ pub fn survey(tally: &mut Tally) {
                             )
                             .map(|c| c.beta)
                         });
+                        // β_cr jumps where the first coalescence's strength sits at the
+                        // threshold: such a point has no well-defined value.
+                        let at = |f: f64| {
+                            curved_flutter_at_least(
+                                &wall,
+                                &g,
+                                true,
+                                P[1],
+                                0.0,
+                                Some(MODES),
+                                f * o.min_strength,
+                                o.trusted_fraction,
+                            )
+                            .map(|c| c.beta)
+                        };
                         match beta {
                             [Some(x), Some(y)] if ((y - x) / y).abs() < 1e-3 => {
-                                tally.add(&label, p, y)
+                                let edge = [at(0.9), at(1.1)];
+                                if edge
+                                    .iter()
+                                    .all(|b| b.is_some_and(|b| ((b - y) / y).abs() < 1e-3))
+                                {
+                                    tally.add(&label, p, y)
+                                } else {
+                                    println!(
+                                        "{label}: reference at the strength threshold: {y:.5e}, at 0.9 and 1.1 × min_strength {edge:?}"
+                                    );
+                                    tally.skip(&label, p)
+                                }
                             }
                             _ => {
                                 println!("{label}: reference not converged in p: {beta:?}");
