@@ -687,4 +687,40 @@ mod tests {
         let g = sys.coalescence_guided(4, pi.powi(4)).unwrap();
         assert!((g.beta / c.beta - 1.0).abs() < 1e-6);
     }
+
+    /// A weak pair that opens first and never closes, and a strong pair that opens inside
+    /// its complex interval (block-diagonal K̄a: modes 1–2 with ω² = 1, 1.0014 and coupling
+    /// ±1.4e-3, onset at β = Δ/κ = 0.5, strength ≈ 5e-5 just past it; modes 3–4 with ω² = 4,
+    /// 6.25 and coupling ±1, onset at 1.125): with `min_strength` 1e-4 the search must step
+    /// past the weak pair and find the strong one at its closed-form onset (the march
+    /// before pair tracking returned nothing: the weak pair stays complex).
+    #[test]
+    fn a_strong_pair_inside_a_weak_pairs_interval_is_found() {
+        let omega2 = vec![1.0, 1.0014, 4.0, 6.25];
+        let kabar = Mat::<f64>::from_fn(4, 4, |i, j| match (i, j) {
+            (0, 1) => 1.4e-3,
+            (1, 0) => -1.4e-3,
+            (2, 3) => 1.0,
+            (3, 2) => -1.0,
+            _ => 0.0,
+        });
+        let sys = ModalFlutter {
+            omega2,
+            kabar,
+            ignore_above: f64::INFINITY,
+        };
+        let weak = sys.coalescence(1.0).unwrap();
+        assert!((weak.beta / 0.5 - 1.0).abs() < 1e-6, "{}", weak.beta);
+        let s = sys.strength(&weak);
+        assert!(s > 2e-5 && s < 1e-4, "weak strength {s}");
+        let c = sys
+            .coalescence_at_least(usize::MAX, 1.0, 1e-4, f64::INFINITY)
+            .unwrap();
+        assert!((c.beta / 1.125 - 1.0).abs() < 1e-6, "{}", c.beta);
+        assert!(
+            (c.omega - (0.5f64 * (4.0 + 6.25)).sqrt()).abs() < 1e-3,
+            "{}",
+            c.omega
+        );
+    }
 }
