@@ -548,3 +548,64 @@ fn clamped_ritz_study() {
         }
     }
 }
+
+#[test]
+#[ignore]
+fn scratch_c10() {
+    use super::reference::numerics::ModalFlutter;
+    use super::reference::ritz_plate::PlateRitz;
+    let m = as4();
+    let angles = [0.0, 45.0, -45.0, 90.0];
+    let wall = Wall::from_plies(m.e1, m.e2, m.g12, m.nu12, m.rho, &angles, 0.01);
+    let g = PanelGeom::cylindrical(10.0, 10.0, 200.0);
+    let psi = 30.0;
+    for p in [14, 18, 22] {
+        let r = PlateRitz::curved(&wall, &g, true, p, psi);
+        for (nm, f) in [(60, 1.0), (90, 1.0), (90, 2.0), (135, 1.0)] {
+            let c = r.flutter_at_least(&wall, psi, Some(nm), f * 1e-4, 2.0 / 3.0);
+            let sys = ModalFlutter::new(&r.k, &r.m, &r.ka, Some(nm));
+            println!(
+                "Ritz p {p} N {nm} min {f}e-4: {:?} strength {:?}",
+                c.map(|c| (c.beta, c.pair)),
+                c.map(|c| sys.strength(&c))
+            );
+        }
+    }
+    for mesh in [17, 26, 39] {
+        let model = Model::new(
+            Geometry::CylindricalPanel {
+                length: 10.0,
+                width: 10.0,
+                radius: 200.0,
+            },
+            Laminate::from_angles(as4(), &angles, 0.01).unwrap(),
+            Boundary::all(EdgeCondition::Clamped),
+            ModelOptions {
+                nx: Some(mesh),
+                ny: Some(mesh),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let fl = model
+            .flutter(
+                &Flow {
+                    flow_angle_deg: psi,
+                    ..Default::default()
+                },
+                &FlutterOptions::default(),
+            )
+            .unwrap();
+        println!(
+            "FE {mesh}: {:?} {:?} {:?} N {}",
+            fl.beta_cr, fl.coalescing_modes, fl.strength, fl.info.modes_used
+        );
+        println!(
+            "   coalescences {:?}",
+            fl.coalescences
+                .iter()
+                .map(|c| (c.modes, c.beta_onset, c.beta_end, c.strength))
+                .collect::<Vec<_>>()
+        );
+    }
+}

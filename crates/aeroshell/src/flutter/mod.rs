@@ -520,6 +520,7 @@ impl<'m> FlutterBases<'m> {
         check_flow_on(self.model, flow)?;
         check_extension(extend_past_strong)?;
         let mut prior = Vec::new();
+        let mut pending = None;
         // The last unconverged basis and its loop: the answer when the next basis
         // cannot be computed.
         let mut previous: Option<(&Basis, Reduced, result::CountLoop)> = None;
@@ -548,7 +549,13 @@ impl<'m> FlutterBases<'m> {
                 }
             };
             let red = b.modal.reduced(flow);
-            let lp = result::count_loop(&red, &self.opts, &prior)?;
+            let verify = match is_strip(self.model) {
+                true => result::Verify::No,
+                false => result::Verify::Doubled {
+                    more: self.has_next(k, b),
+                },
+            };
+            let lp = result::count_loop(&red, &self.opts, &prior, pending.take(), verify)?;
             // Only the basis the loop settles on marches on to the final stop; with no
             // flutter on any count up to `max_modes`, larger bases are not tried (see
             // `count_loop`).
@@ -565,6 +572,7 @@ impl<'m> FlutterBases<'m> {
                 );
             }
             prior = lp.history.clone();
+            pending = lp.pending.clone();
             previous = Some((b, red, lp));
             k += 1;
         }
@@ -591,6 +599,17 @@ impl Model {
         check_flow_on(self, flow)?;
         opts.validate()?;
         let reduced = ModalBasis::new(self, modes)?.reduced(flow);
-        result::solve(self, &reduced, einfo, flow, &loop_options(self, opts))
+        let verify = match is_strip(self) {
+            true => result::Verify::No,
+            false => result::Verify::Doubled { more: false },
+        };
+        result::solve(
+            self,
+            &reduced,
+            einfo,
+            flow,
+            &loop_options(self, opts),
+            verify,
+        )
     }
 }

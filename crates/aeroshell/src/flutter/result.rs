@@ -255,8 +255,11 @@ pub(super) fn no_flutter_yet(history: &[ModeCountStep]) -> bool {
 pub(super) struct CountLoop {
     /// β_cr against mode count, including the prior counts of smaller bases.
     pub history: Vec<ModeCountStep>,
-    /// The last count agreed with the two before it (or the count was fixed).
+    /// The last count agreed with the two before it (or the count was fixed), and the
+    /// agreement was verified ([`Verify`]).
     pub converged: bool,
+    /// An agreement whose verification count lies beyond this basis.
+    pub pending: Option<ModeCountStep>,
     /// The march of the last count, stopped at its first onset.
     march: March,
     /// Its mode count.
@@ -284,12 +287,51 @@ fn search_limit(red: &Reduced, opts: &FlutterOptions) -> Result<f64> {
     }
 }
 
+/// How the mode-count loop confirms an agreement of three counts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Verify {
+    /// It does not (strips: their bases are the cost, and the cone and cylinder survey
+    /// found no coalescence hidden above an agreeing count).
+    No,
+    /// On a count of at least twice the agreeing one; `more`: a larger basis follows this
+    /// one (so a count beyond it is run there, not settled for here).
+    Doubled {
+        /// A larger basis can follow.
+        more: bool,
+    },
+}
+
+/// The count that confirms an agreement at `n` among `counts` (the loop's counts of every
+/// basis): the first at least 2n, at most `max_modes`; none from `max_modes` on (the
+/// extension counts serve slowly converging wide panels, where doubling 120–405 modes
+/// would cost more than the search).
+fn verification_count(counts: &[usize], n: usize, max_modes: usize) -> Option<usize> {
+    if n >= max_modes {
+        return None;
+    }
+    counts
+        .iter()
+        .copied()
+        .find(|&c| c > n && c >= (2 * n).min(max_modes))
+}
+
 /// The mode-count loop on one basis. `prior` is the history already run on a smaller
 /// basis whose modes lead this one: those counts are not marched again.
+///
+/// Three agreeing counts (n/2.25 … n) can all lack a pair that coalesces first once
+/// more modes are trusted (the top third of a basis is not: a coalescence between modes
+/// 21–22 needs 33 modes): with [`Verify::Doubled`] the agreement at n is settled only by
+/// a count of at least 2n (at most `max_modes`; from `max_modes` on an agreement stands;
+/// the counts between are skipped) that agrees with it; one that does not goes on as a
+/// new count of the loop. The seed's Fig. 19 panel at ψ = 30°
+/// agreed at 27 modes on 0.0997 (modes 3–4) while 60 modes hold modes 21–22 at 0.0705
+/// (strength 1.9e-4; the curved-panel Ritz, 90 modes: 0.0706).
 pub(super) fn count_loop(
     red: &Reduced,
     opts: &FlutterOptions,
     prior: &[ModeCountStep],
+    pending_in: Option<ModeCountStep>,
+    verify: Verify,
 ) -> Result<CountLoop> {
     let nk = red.len();
     let beta_max = search_limit(red, opts)?;
@@ -311,6 +353,18 @@ pub(super) fn count_loop(
         .chain(extension_counts(opts, nk))
         .filter(|&c| c > done)
         .collect();
+    // Every count of the loop, on any basis (the verification count may lie beyond this
+    // one).
+    let all_counts: Vec<usize> = mode_counts(opts, usize::MAX)
+        .into_iter()
+        .chain(extension_counts(opts, usize::MAX))
+        .collect();
+    // An agreement reached on a smaller basis still waits for its verification.
+    let mut pending: Option<ModeCountStep> = match verify {
+        Verify::Doubled { .. } if !fixed => pending_in,
+        _ => None,
+    };
+    let more = matches!(verify, Verify::Doubled { more: true });
     // A larger basis that kept no more modes (a strip whose extra modes are all of other
     // harmonics) adds no count: its march is run for the result, not for the history.
     let rerun = counts.is_empty();
@@ -326,6 +380,22 @@ pub(super) fn count_loop(
         if n > opts.max_modes && no_flutter_yet(&history) && chosen.is_some() {
             break;
         }
+        // Waiting for a verification, the counts below its target are skipped, but for
+        // the last one of a basis, which is marched: as the verification when no larger
+        // basis follows, else as an ordinary count (the target is run on a larger basis).
+        let last_here = counts.last() == Some(&n);
+        let verifying = match &pending {
+            None => false,
+            Some(p) => match verification_count(&all_counts, p.modes, opts.max_modes) {
+                Some(t) if n < t => {
+                    if !last_here && !rerun {
+                        continue;
+                    }
+                    !more
+                }
+                _ => true,
+            },
+        };
         let mut march = March::new(&red.modes.omega2[..n], sub(&red.ka, n).as_ref(), &search(n));
         if let Some(b) = history.last().and_then(|s| s.beta_cr) {
             march.guide(b);
@@ -339,7 +409,28 @@ pub(super) fn count_loop(
         }
         chosen = Some((n, march));
         if !fixed {
-            converged = agree(&history, opts.mode_tolerance);
+            let close = |a: Option<f64>, b: Option<f64>| match (a, b) {
+                (Some(p), Some(c)) => ((c - p) / c).abs() <= opts.mode_tolerance,
+                _ => false,
+            };
+            let last = history.last().and_then(|s| s.beta_cr);
+            if verifying {
+                // The verification count: settled if it agrees, a new count otherwise.
+                converged = close(pending.take().and_then(|p| p.beta_cr), last);
+            } else if pending.is_some() {
+                // An ordinary count while the verification waits for a larger basis.
+            } else if agree(&history, opts.mode_tolerance) {
+                match verify {
+                    Verify::No => converged = true,
+                    // The largest count has nothing to be verified by.
+                    Verify::Doubled { .. }
+                        if verification_count(&all_counts, n, opts.max_modes).is_none() =>
+                    {
+                        converged = true
+                    }
+                    Verify::Doubled { .. } => pending = history.last().cloned(),
+                }
+            }
             if converged {
                 break;
             }
@@ -351,21 +442,24 @@ pub(super) fn count_loop(
     Ok(CountLoop {
         history,
         converged,
+        pending,
         march,
         n,
         beta_max,
     })
 }
 
-/// The search on one basis: the mode-count loop, then [`finish`].
+/// The search on one basis: the mode-count loop (its agreements verified within the
+/// basis per `verify`), then [`finish`].
 pub(super) fn solve(
     model: &Model,
     red: &Reduced,
     einfo: EigenInfo,
     flow: &Flow,
     opts: &FlutterOptions,
+    verify: Verify,
 ) -> Result<FlutterResult> {
-    let lp = count_loop(red, opts, &[])?;
+    let lp = count_loop(red, opts, &[], None, verify)?;
     finish(model, red, einfo, flow, opts, lp, opts.extend_past_strong)
 }
 
@@ -384,6 +478,7 @@ pub(super) fn finish(
     let CountLoop {
         history,
         converged,
+        pending: _,
         mut march,
         n,
         beta_max,
