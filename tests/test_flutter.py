@@ -33,11 +33,14 @@ def test_clamped_plate(clamped_plate: ae.Model) -> None:
 def test_result_contents(ss_result: ae.FlutterResult, ss_plate: ae.Model) -> None:
     r = ss_result
     assert r.has_flutter
-    # converged: β_cr of the last mode count agrees with each of the two counts before it
-    # to the core's tolerance (1e-3)
-    last, prev, prev2 = (s.beta_cr for s in r.history[-1:-4:-1])
-    assert last is not None and prev is not None and prev2 is not None
-    assert r.converged == (max(abs(last - prev), abs(last - prev2)) <= 1e-3 * abs(last))
+    # converged: three counts agreed to the core's tolerance (1e-3), and the last count, of
+    # at least twice their modes (at most 120), verified the agreement
+    assert r.converged
+    last, a, b, c = (s.beta_cr for s in r.history[-1:-5:-1])
+    assert last is not None and a is not None and b is not None and c is not None
+    assert max(abs(a - b), abs(a - c)) <= 1e-3 * abs(a)
+    assert abs(last - a) <= 1e-3 * abs(last)
+    assert r.history[-1].modes >= min(2 * r.history[-2].modes, 120)
     assert r.coalescences and r.coalescences[0].beta_onset == r.beta_cr
     assert r.coalescences[0].modes == r.coalescing_modes
     assert r.first_strong is not None

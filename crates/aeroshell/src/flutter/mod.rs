@@ -138,7 +138,8 @@ pub struct FlutterOptions {
     /// only the n-wave share of a basis.
     pub extended_max_modes: usize,
     /// Relative change of β_cr that counts as converged: the last mode count must agree
-    /// this well with each of the two before it.
+    /// this well with each of the two before it, and on plates and panels the count of
+    /// twice its modes that verifies it with it (`result::count_loop`).
     pub mode_tolerance: f64,
     /// Search limit on β; `None` derives one from the modal spectrum.
     pub beta_max: Option<f64>,
