@@ -121,6 +121,14 @@ fn first_failure(ok: impl Fn(f64) -> bool, beta_max: f64, steps: usize) -> Optio
     None
 }
 
+/// A = Ω² + β K.
+fn undamped(omega2: &[f64], k: &Mat<f64>, beta: f64) -> Mat<f64> {
+    let n = omega2.len();
+    Mat::from_fn(n, n, |i, j| {
+        beta * k[(i, j)] + if i == j { omega2[i] } else { 0.0 }
+    })
+}
+
 /// Limit, as ε → 0, of the first β at which s² q + ε s D q + (Ω² + β K) q = 0 has a
 /// root with Re s > 0, searched in (0, beta_max].
 ///
@@ -141,9 +149,7 @@ pub fn vanishing_damping_limit(
 ) -> Option<f64> {
     let n = omega2.len();
     let ok = |beta: f64| -> bool {
-        let a = Mat::from_fn(n, n, |i, j| {
-            beta * k[(i, j)] + if i == j { omega2[i] } else { 0.0 }
-        });
+        let a = undamped(omega2, k, beta);
         let right = a.eigen().expect("eigendecomposition of Ω² + βK");
         let left = a
             .transpose()
@@ -191,11 +197,8 @@ pub fn proportional_boundary(
     beta_max: f64,
     steps: usize,
 ) -> Option<f64> {
-    let n = omega2.len();
     let ok = |beta: f64| -> bool {
-        let a = Mat::from_fn(n, n, |i, j| {
-            beta * k[(i, j)] + if i == j { omega2[i] } else { 0.0 }
-        });
+        let a = undamped(omega2, k, beta);
         let g2 = g(beta).powi(2);
         super::numerics::eigenvalues_seq(&a)
             .iter()

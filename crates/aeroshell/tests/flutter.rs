@@ -255,7 +255,7 @@ fn damped_plates_match_the_ritz_proportional_boundary() {
         ),
         (
             "clamped [(0/90)2]s boron",
-            Laminate::from_layup(boron.clone(), "[(0/90)2]s", 0.1, &[]).unwrap(),
+            Laminate::from_layup(boron, "[(0/90)2]s", 0.1, &[]).unwrap(),
             Wall::from_plies(
                 boron.e1,
                 boron.e2,
@@ -284,7 +284,9 @@ fn damped_plates_match_the_ritz_proportional_boundary() {
         let factor = (mach * mach - 2.0) / (mach * mach - 1.0);
         // V such that g = ω1/2 at the undamped β_cr: β factor / (V i0) = ω1 / 2.
         let velocity = undamped * factor / (i0 * 0.5 * omega1);
-        let cases: [(AeroDamping, Box<dyn Fn(f64) -> f64>); 3] = [
+        // (damping, g(β) = μ/i0)
+        type Damping = (AeroDamping, Box<dyn Fn(f64) -> f64>);
+        let cases: [Damping; 3] = [
             (
                 AeroDamping::Mu(0.1 * omega1 * i0),
                 Box::new(move |_| 0.1 * omega1),

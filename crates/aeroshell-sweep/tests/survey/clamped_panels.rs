@@ -13,21 +13,11 @@
 //! h = 0.1: pair 10–11 of strength 1.002e-4 in the Ritz at 375.5; the FE's 9.7e-5 and
 //! 9.96e-5 on 24 × 12 and 32 × 16, 1.002e-4 on 48 × 24, so β_cr 733 or 375.5).
 
-use super::{Orthotropic, Tally, floats, run};
+use super::panels::{A, AS4, case, geometry};
+use super::{Tally, run};
 use aeroshell::flutter::FlutterOptions;
-use aeroshell_reference::ritz_panel::PanelGeom;
 use aeroshell_reference::ritz_plate::curved_flutter_at_least;
 
-/// The seed's Table 5 AS4 graphite–epoxy.
-const AS4: Orthotropic = Orthotropic {
-    name: "as4",
-    e1: 21e6,
-    e2: 1.4e6,
-    g12: 0.6e6,
-    nu12: 0.3,
-    rho: 0.1475e-3,
-};
-const A: f64 = 10.0;
 /// Widths of each panel's sweep.
 const WIDTHS: [f64; 2] = [5.0, 10.0];
 /// Ritz functions per field and direction, and the check of convergence in them.
@@ -45,32 +35,6 @@ fn layups() -> [(&'static str, Vec<f64>); 4] {
     ]
 }
 
-/// The case: the clamped panel of plies `angles`, thickness `h`, radius `r`, swept over
-/// the widths.
-fn case(angles: &[f64], h: f64, r: f64, spherical: bool) -> String {
-    let geometry = if spherical {
-        format!("kind = \"doubly_curved_panel\"\nradius_x = {r:.1}\nradius_y = {r:.1}")
-    } else {
-        format!("kind = \"cylindrical_panel\"\nradius = {r:.1}")
-    };
-    format!(
-        r#"
-title = "survey clamped panel"
-{tables}[geometry]
-{geometry}
-length = {A:.1}
-width = 10.0
-[boundary]
-edges = "clamped"
-[aero]
-[sweep]
-"geometry.width" = [{widths}]
-"#,
-        tables = AS4.tables(angles, h),
-        widths = floats(&WIDTHS),
-    )
-}
-
 /// Runs the survey, adding its points to `tally`.
 pub fn survey(tally: &mut Tally) {
     let o = FlutterOptions::default();
@@ -79,18 +43,9 @@ pub fn survey(tally: &mut Tally) {
             for h in [0.1, 0.02] {
                 let wall = AS4.wall(angles, h);
                 for r in [20.0, 200.0] {
-                    for p in &run(&case(angles, h, r, spherical)) {
+                    for p in &run(&case(angles, h, r, spherical, "clamped", &WIDTHS)) {
                         let b = p.params.get("geometry.width").unwrap();
-                        let g = if spherical {
-                            PanelGeom::spherical(A, b, r)
-                        } else {
-                            PanelGeom::cylindrical(A, b, r)
-                        };
-                        let kind = if spherical {
-                            "doubly curved"
-                        } else {
-                            "cylindrical"
-                        };
+                        let (g, kind) = geometry(spherical, b, r);
                         let label = format!("clamped {kind} {name} h {h} R {r} {A}×{b}");
                         let beta = P.map(|n| {
                             curved_flutter_at_least(

@@ -12,7 +12,7 @@ use aeroshell::flutter::FlutterOptions;
 use aeroshell_reference::ritz_panel::{PanelGeom, panel_flutter_at_least};
 
 /// The seed's Table 5 AS4 graphite–epoxy.
-const AS4: Orthotropic = Orthotropic {
+pub const AS4: Orthotropic = Orthotropic {
     name: "as4",
     e1: 21e6,
     e2: 1.4e6,
@@ -20,7 +20,7 @@ const AS4: Orthotropic = Orthotropic {
     nu12: 0.3,
     rho: 0.1475e-3,
 };
-const A: f64 = 10.0;
+pub const A: f64 = 10.0;
 /// Widths of each panel's sweep.
 const WIDTHS: [f64; 3] = [5.0, 10.0, 20.0];
 /// Fourier terms: n = 1…12 across the flow, m = 1…20 along it (converged to < 1e-5:
@@ -37,8 +37,16 @@ fn layups() -> [(&'static str, Vec<f64>); 3] {
     ]
 }
 
-/// The case: the panel of plies `angles`, thickness `h`, radius `r`, swept over the widths.
-fn case(angles: &[f64], h: f64, r: f64, spherical: bool) -> String {
+/// The case: the panel of plies `angles`, thickness `h`, radius `r` with all edges
+/// `edges`, swept over the widths `widths` (cylindrical, or doubly curved R1 = R2 = r).
+pub fn case(
+    angles: &[f64],
+    h: f64,
+    r: f64,
+    spherical: bool,
+    edges: &str,
+    widths: &[f64],
+) -> String {
     let geometry = if spherical {
         format!("kind = \"doubly_curved_panel\"\nradius_x = {r:.1}\nradius_y = {r:.1}")
     } else {
@@ -52,14 +60,23 @@ title = "survey panel"
 length = {A:.1}
 width = 10.0
 [boundary]
-edges = "simply_supported"
+edges = "{edges}"
 [aero]
 [sweep]
 "geometry.width" = [{widths}]
 "#,
         tables = AS4.tables(angles, h),
-        widths = floats(&WIDTHS),
+        widths = floats(widths),
     )
+}
+
+/// The reference's shallow panel of width `b` for a survey point, and its label.
+pub fn geometry(spherical: bool, b: f64, r: f64) -> (PanelGeom, &'static str) {
+    if spherical {
+        (PanelGeom::spherical(A, b, r), "doubly curved")
+    } else {
+        (PanelGeom::cylindrical(A, b, r), "cylindrical")
+    }
 }
 
 /// Runs the survey, adding its points to `tally`.
@@ -70,18 +87,10 @@ pub fn survey(tally: &mut Tally) {
             for h in [0.1, 0.02] {
                 let wall = AS4.wall(angles, h);
                 for r in [20.0, 200.0] {
-                    for p in &run(&case(angles, h, r, spherical)) {
+                    let src = case(angles, h, r, spherical, "simply_supported", &WIDTHS);
+                    for p in &run(&src) {
                         let b = p.params.get("geometry.width").unwrap();
-                        let g = if spherical {
-                            PanelGeom::spherical(A, b, r)
-                        } else {
-                            PanelGeom::cylindrical(A, b, r)
-                        };
-                        let kind = if spherical {
-                            "doubly curved"
-                        } else {
-                            "cylindrical"
-                        };
+                        let (g, kind) = geometry(spherical, b, r);
                         let label = format!("{kind} {name} h {h} R {r} {A}×{b}");
                         match panel_flutter_at_least(&wall, &g, NMAX, MMAX, min_strength) {
                             Some((beta, _, _)) => tally.add(&label, p, beta),

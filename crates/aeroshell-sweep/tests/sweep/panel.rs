@@ -6,7 +6,7 @@ use super::support::first_point;
 use aeroshell_reference::Wall;
 use aeroshell_reference::ritz_panel::PanelGeom;
 use aeroshell_reference::ritz_plate::{curved_flutter_at_least, curved_frequencies};
-use aeroshell_sweep::{Case, RunOptions, run_case};
+use aeroshell_sweep::{Case, PointRecord, RunOptions, run_case};
 
 /// Clamped AS4/3501-6 panels a = b = 10, R = 200, h = 0.01 (the case files' data): the
 /// case's β_cr within 0.5 % of the Ritz's first coalescence of strength ≥ 1e-4 among the
@@ -40,11 +40,8 @@ fn table5_cases_match_the_curved_ritz() {
         let beta = p.beta_cr.unwrap();
         let err = beta / c.beta - 1.0;
         println!(
-            "{file}: β_cr {beta:.6e} {:?} (mesh {} × {}, converged {:?}), Ritz {:.6e} {:?}: {:+.3} %",
-            p.coalescing_modes,
-            p.mesh_nx,
-            p.mesh_ny,
-            p.mesh_converged,
+            "{file}: {}, Ritz {:.6e} {:?}: {:+.3} %",
+            describe(&p),
             c.beta,
             c.pair,
             100.0 * err
@@ -94,11 +91,8 @@ fn flow_angle_cases_match_the_curved_ritz() {
             let beta = p.beta_cr.unwrap();
             let err = |r: f64| beta / r - 1.0;
             println!(
-                "{file} ψ = {psi}: β_cr {beta:.6e} {:?} (mesh {} × {}, converged {:?}), Ritz {:.6e} {:?}: {:+.3} %; at 1.1 × min_strength {:.6e} {:?}: {:+.3} %",
-                p.coalescing_modes,
-                p.mesh_nx,
-                p.mesh_ny,
-                p.mesh_converged,
+                "{file} ψ = {psi}: {}, Ritz {:.6e} {:?}: {:+.3} %; at 1.1 × min_strength {:.6e} {:?}: {:+.3} %",
+                describe(p),
                 c.beta,
                 c.pair,
                 100.0 * err(c.beta),
@@ -117,6 +111,18 @@ fn flow_angle_cases_match_the_curved_ritz() {
             );
         }
     }
+}
+
+/// β_cr of point `p` with its pair, final mesh and mesh verdict.
+fn describe(p: &PointRecord) -> String {
+    format!(
+        "β_cr {:.6e} {:?} (mesh {} × {}, converged {:?})",
+        p.beta_cr.unwrap_or(f64::NAN),
+        p.coalescing_modes,
+        p.mesh_nx,
+        p.mesh_ny,
+        p.mesh_converged
+    )
 }
 
 /// The ply angles of a case's `layup` code (only the forms these cases use: `[a/b/…]`,

@@ -573,7 +573,7 @@ impl<'m> FlutterBases<'m> {
                 );
             }
             prior = lp.history.clone();
-            pending = lp.pending.clone();
+            pending = lp.pending;
             previous = Some((b, red, lp));
             k += 1;
         }
