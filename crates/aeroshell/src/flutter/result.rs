@@ -236,12 +236,16 @@ fn sub(m: &Mat<f64>, n: usize) -> Mat<f64> {
 /// second streamwise mode lies above a dozen spanwise ones), so "none" is only the
 /// answer of the largest count.
 fn agree(history: &[ModeCountStep], tol: f64) -> bool {
-    let close = |a: Option<f64>, b: Option<f64>| match (a, b) {
-        (Some(p), Some(c)) => ((c - p) / c).abs() <= tol,
-        _ => false,
-    };
     match history {
-        [.., a, b, c] => close(a.beta_cr, c.beta_cr) && close(b.beta_cr, c.beta_cr),
+        [.., a, b, c] => close(a.beta_cr, c.beta_cr, tol) && close(b.beta_cr, c.beta_cr, tol),
+        _ => false,
+    }
+}
+
+/// β_cr of a count `a` and of a later count `c` agree within `tol` (relative to `c`).
+fn close(a: Option<f64>, c: Option<f64>, tol: f64) -> bool {
+    match (a, c) {
+        (Some(p), Some(c)) => ((c - p) / c).abs() <= tol,
         _ => false,
     }
 }
@@ -385,10 +389,12 @@ pub(super) fn count_loop(
         // basis follows, else as an ordinary count (the target is run on a larger basis).
         let last_here = counts.last() == Some(&n);
         let verifying = match &pending {
+            // A rerun adds no count, so it cannot verify.
+            _ if rerun => false,
             None => false,
             Some(p) => match verification_count(&all_counts, p.modes, opts.max_modes) {
                 Some(t) if n < t => {
-                    if !last_here && !rerun {
+                    if !last_here {
                         continue;
                     }
                     !more
@@ -409,14 +415,11 @@ pub(super) fn count_loop(
         }
         chosen = Some((n, march));
         if !fixed {
-            let close = |a: Option<f64>, b: Option<f64>| match (a, b) {
-                (Some(p), Some(c)) => ((c - p) / c).abs() <= opts.mode_tolerance,
-                _ => false,
-            };
             let last = history.last().and_then(|s| s.beta_cr);
             if verifying {
                 // The verification count: settled if it agrees, a new count otherwise.
-                converged = close(pending.take().and_then(|p| p.beta_cr), last);
+                let verified = pending.take().and_then(|p| p.beta_cr);
+                converged = close(verified, last, opts.mode_tolerance);
             } else if pending.is_some() {
                 // An ordinary count while the verification waits for a larger basis.
             } else if agree(&history, opts.mode_tolerance) {
