@@ -56,15 +56,9 @@ fn panel(
     .unwrap()
 }
 
+/// The reference's wall and shallow square panel a = b = A, radius R.
 fn reference(spherical: bool, angles: &[f64], h: f64) -> (Wall, PanelGeom) {
-    let m = as4();
-    let wall = Wall::from_plies(m.e1, m.e2, m.g12, m.nu12, m.rho, angles, h);
-    let g = if spherical {
-        PanelGeom::spherical(A, A, R)
-    } else {
-        PanelGeom::cylindrical(A, A, R)
-    };
-    (wall, g)
+    clamped_reference(spherical, angles, h, A, R)
 }
 
 fn fe_frequencies(model: &Model, count: usize) -> Vec<f64> {
@@ -400,6 +394,7 @@ fn clamped_panel(spherical: bool, shallow: bool, angles: &[f64], h: f64, b: f64,
     .unwrap()
 }
 
+/// The reference's wall and shallow A × b panel of radius r (any edges).
 fn clamped_reference(spherical: bool, angles: &[f64], h: f64, b: f64, r: f64) -> (Wall, PanelGeom) {
     let m = as4();
     let wall = Wall::from_plies(m.e1, m.e2, m.g12, m.nu12, m.rho, angles, h);
