@@ -481,13 +481,7 @@ fn clamped_ritz_study() {
         (true, &[0.0, 90.0, 90.0, 0.0][..], 0.1, 5.0, 20.0),
         (true, &[45.0, -45.0, -45.0, 45.0][..], 0.1, 5.0, 20.0),
     ] {
-        let m = as4();
-        let wall = Wall::from_plies(m.e1, m.e2, m.g12, m.nu12, m.rho, angles, h);
-        let g = if cyl {
-            PanelGeom::cylindrical(A, b, r)
-        } else {
-            PanelGeom::spherical(A, b, r)
-        };
+        let (wall, g) = clamped_reference(!cyl, angles, h, b, r);
         let t = std::time::Instant::now();
         for p in [14, CLAMPED_P, 22] {
             let f = curved_frequencies(&wall, &g, true, p, 6);
