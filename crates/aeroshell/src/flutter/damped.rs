@@ -6,24 +6,11 @@
 //! damping); it is reported beside the companion-form answer.
 
 use super::march::eigenvalues;
-use super::result::Coalescence;
+use super::result::{Coalescence, DampedBoundary};
 use super::{AeroDamping, Flow};
 use crate::eigen::nonsymmetric::nonsymmetric_eigenvalues;
 use crate::error::{Error, Result};
 use faer::{Mat, MatRef, c64};
-
-/// The damped flutter boundary.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct DampedBoundary {
-    /// First β with a root in Re s > 0 (none below the search limit).
-    pub beta: Option<f64>,
-    /// |Im s| of that root.
-    pub omega: Option<f64>,
-    /// μ at that β.
-    pub mu: Option<f64>,
-    /// The seed's eq. 16 estimate of the same boundary.
-    pub beta_eq16: Option<f64>,
-}
 
 /// Largest real part of the companion-form roots at β, over the roots that live in
 /// the trusted part of the basis (at least half of the displacement part of the

@@ -20,7 +20,7 @@
 //! marching again from β = 0.
 
 use super::blocks::BlockSolver;
-use super::result::{Coalescence, Divergence, Loci, first_at_least};
+use super::result::{Coalescence, Divergence, Loci};
 use super::tracking::match_branches;
 use crate::eigen::nonsymmetric::{NonsymmetricWork, eigenvalues_into};
 use crate::error::Result;
@@ -76,6 +76,14 @@ impl Stop {
         };
         at.map_or(beta_max, |b| b.min(beta_max))
     }
+}
+
+/// The first coalescence of `found` (in order of onset) at least `strength` strong.
+pub(super) fn first_at_least(found: &[Coalescence], strength: f64) -> Option<&Coalescence> {
+    // A pair meeting at ω² ≤ 0 (both branches through divergence) is never flutter.
+    found
+        .iter()
+        .find(|c| c.strength >= strength && c.omega > 0.0)
 }
 
 /// Eigenvalues ω² of Ω² + β K̄a.

@@ -1,0 +1,373 @@
+//! The ladder of natural-mode bases of one structure and the flutter search on it:
+//! the mode-count loop ([`super::count`]) on the smallest basis that converges.
+
+use super::count;
+use super::modal::{ModalBasis, Reduced};
+use super::options::check_extension;
+use super::{Flow, FlutterOptions, FlutterResult};
+use crate::eigen::{EigenInfo, Modes};
+use crate::error::{Error, Result};
+use crate::model::Model;
+use std::sync::OnceLock;
+
+/// Flow at an angle to the generator only where the circumferential model can carry
+/// it ([`crate::CircumferentialModel::takes_flow_angle`]).
+fn check_flow_on(model: &Model, flow: &Flow) -> Result<()> {
+    let psi = flow.flow_angle_deg;
+    if model.geometry().is_revolution() && !model.options().circumferential.takes_flow_angle(psi) {
+        return Err(Error::invalid(
+            "aero.flow_angle_deg",
+            psi,
+            "0 or 180 on a symmetric_strip shell (its modes are symmetric about the generator; use shell.circumferential_model = \"cyclic_strip\" or \"full\" for flow at an angle)",
+        ));
+    }
+    Ok(())
+}
+
+/// A shell of revolution modelled by a symmetric or cyclic strip (its basis keeps only
+/// the n-wave share of the natural modes).
+fn is_strip(model: &Model) -> bool {
+    model.geometry().is_revolution()
+        && model.options().circumferential != crate::model::CircumferentialModel::Full
+}
+
+/// `opts` as the mode-count loop uses them on `model`: a strip stops at `max_modes`
+/// (its extension is switched off), so that the basis ladder and every loop over a
+/// given basis agree.
+fn loop_options(model: &Model, opts: &FlutterOptions) -> FlutterOptions {
+    let mut o = *opts;
+    if is_strip(model) {
+        o.extended_max_modes = o.max_modes;
+    }
+    o
+}
+
+/// Natural-mode bases of growing size for the flutter searches of one structure.
+///
+/// A search starts on the smallest basis and moves to the next only while its
+/// mode-count loop has not converged; most structures converge with 20–30 modes. Each
+/// basis (modes, eigen diagnostics and flow-independent projections) is computed once,
+/// on first use, and shared by every flow searched on it, also across threads. On the
+/// sparse path a basis extends the one below it ([`Model::modes_extending`]): only the
+/// new modes are converged, the earlier ones are kept (β_cr moves by round-off only:
+/// ≤ 7e-10 relative refined to 1e-11 on the Fig. 8 points; at the default 1e-6
+/// refinement the bisection itself can land up to 6e-7 apart).
+pub struct FlutterBases<'m> {
+    model: &'m Model,
+    opts: FlutterOptions,
+    sizes: Vec<usize>,
+    bases: Vec<OnceLock<Result<Basis>>>,
+}
+
+/// Placeholder size of a strip basis sized from the one below it: enough modes for the
+/// loop's next count above the kept ones at the share kept so far (+ 8), at most
+/// [`STRIP_MAX_FACTOR`] × `max_modes` and the DOFs.
+const STRIP_SIZE: usize = 0;
+/// Strip bases beyond 2 × `max_modes` at most.
+const STRIP_EXTENSIONS: usize = 3;
+/// A strip basis holds at most this many × `max_modes` modes (the cost of the growth:
+/// Fig. 8's 250 points 26 s → 45 s on 2 threads, mesh check off; 38 of its 47
+/// mode-count-unconverged points converge).
+const STRIP_MAX_FACTOR: usize = 4;
+
+/// Largest residual of a basis whose modes the next basis is built on (deflated
+/// from its Lanczos); the sparse path's pairs come out ≈ 1e-11…1e-9.
+const EXTEND_MAX_RESIDUAL: f64 = 1e-8;
+
+/// One basis of [`FlutterBases`].
+struct Basis {
+    modes: Modes,
+    info: EigenInfo,
+    modal: ModalBasis,
+}
+
+impl<'m> FlutterBases<'m> {
+    /// The ladder of bases for `model` under `opts` (nothing is computed yet).
+    pub fn new(model: &'m Model, opts: &FlutterOptions) -> Result<Self> {
+        opts.validate()?;
+        if let Some(n) = opts.modes
+            && n > model.dofs()
+        {
+            return Err(Error::invalid(
+                "modes.count",
+                n,
+                format!("in 1..={} (the number of free DOFs)", model.dofs()),
+            ));
+        }
+        // A strip of n waves also carries other harmonics, which the basis leaves out:
+        // compute twice as many modes so that enough n-wave modes remain.
+        let strip = is_strip(model);
+        let opts = &loop_options(model, opts);
+        let factor = if strip { 2 } else { 1 };
+        let limit = (opts.modes.unwrap_or(opts.max_modes) * factor).min(model.dofs());
+        // Every other count of the mode-count loop from the fourth on (27, 60, 120 by
+        // default; × 2 on a strip), so that each basis ends on a count of the loop.
+        // Where the largest basis goes dense on a system above the always-dense size, the
+        // tridiagonalisation of the whole system dominates and the cost hardly depends on
+        // the count (6 × 6 plate, 388 DOFs: 27 modes 12.9 ms, 120 modes 17.5 ms): one
+        // basis of the largest size replaces the ladder. Below it the count matters
+        // (1 × 10 strip, 124 DOFs: 1.25, 3.2, 5.4 ms for 27, 54, 120) and the ladder stays.
+        let n = model.dofs();
+        let dense = n > opts.eigen.dense_limit
+            && match opts.eigen.method {
+                crate::eigen::EigenMethod::Dense => true,
+                crate::eigen::EigenMethod::Sparse => false,
+                crate::eigen::EigenMethod::Auto => {
+                    crate::eigen::auto_dense(n, limit, opts.eigen.dense_limit)
+                }
+            };
+        // A strip on the sparse path starts one rung higher (120, 240): it keeps only
+        // 15–28 % of its modes (the rest are the harmonics 0, 2n, 3n, …), so 54 modes
+        // held 15 n-wave modes where most points need 18–27, and the Lanczos needs
+        // ≈ count + 230 vectors whatever the count (the clustered tail), so 54 fresh
+        // (45 ms) and the extension to 120 (60 ms) cost more than 120 fresh (75 ms;
+        // 976-DOF strip, one core). Seed Figs. 8 and 10 at θ = 0, 40, 80° (114 strip
+        // models, one thread): 28.5 → 22.6 s, β_cr within 2.5e-4 (the loop's 1e-3),
+        // the same points converged.
+        let skip = if strip && n > opts.eigen.dense_limit {
+            5
+        } else {
+            3
+        };
+        let mut sizes: Vec<usize> = if opts.modes.is_some() || dense {
+            Vec::new()
+        } else {
+            count::mode_counts(opts, usize::MAX)
+                .into_iter()
+                .skip(skip)
+                .step_by(2)
+                .map(|c| (c * factor).min(limit))
+                .collect()
+        };
+        sizes.push(limit);
+        sizes.extend(count::extension_counts(opts, n));
+        sizes.dedup();
+        // A strip whose other harmonics crowd its spectrum keeps fewer than `max_modes`
+        // of even 2 × `max_modes` modes (a 60° cone at n = 2: 23 of 240 on a 16-element
+        // symmetric strip, 14 on a 64-element cyclic one, its β_cr still moving by 20 %
+        // a step): while its loop has not converged, larger bases follow, each sized by
+        // the share kept so far ([`STRIP_SIZE`]).
+        if strip && opts.modes.is_none() {
+            sizes.extend([STRIP_SIZE; STRIP_EXTENSIONS]);
+        }
+        Ok(Self {
+            model,
+            opts: *opts,
+            bases: sizes.iter().map(|_| OnceLock::new()).collect(),
+            sizes,
+        })
+    }
+
+    fn basis(&self, k: usize) -> Result<&Basis> {
+        self.bases[k]
+            .get_or_init(|| {
+                // A larger basis extends the one below it.
+                let prior = match k {
+                    0 => None,
+                    _ => self.basis(k - 1).ok().map(|b| (&b.modes, &b.info)),
+                };
+                // (A strip size follows a basis below it: sizes[0] is a number.)
+                let count = match self.sizes[k] {
+                    STRIP_SIZE => self.strip_size(self.basis(k - 1)?),
+                    s => s,
+                };
+                let (mut modes, mut info) = self.natural_modes(count, prior)?;
+                let mut modal = ModalBasis::new(self.model, &modes);
+                // A fixed count on a strip means that many n-wave modes: while the
+                // natural modes hold fewer (the other harmonics are left out), compute
+                // more, scaled by the share kept so far (a [0/±45/90]s strip kept 4 of
+                // its first 24). Fewer than 2 kept is the same shortfall.
+                if let Some(want) = self.opts.modes {
+                    let dofs = self.model.dofs();
+                    loop {
+                        let kept = match &modal {
+                            Ok(b) => b.len(),
+                            Err(Error::Invalid { key, .. }) if key == "modes.count" => 0,
+                            Err(_) => break,
+                        };
+                        if kept >= want || modes.len() >= dofs {
+                            break;
+                        }
+                        let next = match kept {
+                            0 => 4 * modes.len(),
+                            _ => (modes.len() * want).div_ceil(kept) + 8,
+                        };
+                        let next = next.max(2 * modes.len()).min(dofs);
+                        (modes, info) = self.natural_modes(next, Some((&modes, &info)))?;
+                        modal = ModalBasis::new(self.model, &modes);
+                    }
+                }
+                let modal = modal?;
+                Ok(Basis { modes, info, modal })
+            })
+            .as_ref()
+            .map_err(Clone::clone)
+    }
+
+    /// The size of a strip basis following `below` ([`STRIP_SIZE`]).
+    fn strip_size(&self, below: &Basis) -> usize {
+        let (computed, kept) = (below.modes.len(), below.modal.len().max(1));
+        let target = count::mode_counts(&self.opts, usize::MAX)
+            .into_iter()
+            .find(|&c| c > kept)
+            .unwrap_or(self.opts.max_modes);
+        ((computed * target).div_ceil(kept) + 8).min(self.strip_cap())
+    }
+
+    /// The most modes a strip basis holds ([`STRIP_MAX_FACTOR`], the DOFs).
+    fn strip_cap(&self) -> usize {
+        (STRIP_MAX_FACTOR * self.opts.max_modes).min(self.model.dofs())
+    }
+
+    /// Whether the loop may go on from basis `k`: a next size exists, and a strip's
+    /// next basis ([`STRIP_SIZE`]) is needed (fewer than `max_modes` kept) and possible
+    /// (fewer modes than its cap).
+    fn has_next(&self, k: usize, b: &Basis) -> bool {
+        match self.sizes.get(k + 1) {
+            None => false,
+            Some(&STRIP_SIZE) => {
+                b.modal.len() < self.opts.max_modes && b.modes.len() < self.strip_cap()
+            }
+            Some(_) => true,
+        }
+    }
+
+    /// The lowest `count` natural modes, extending `prior` (an earlier basis of this
+    /// model) when it came from the sparse path accurately enough to be deflated
+    /// (its modes are kept, only the new ones converge: 240 modes of a 976-DOF strip
+    /// 290 → 125 ms; seed Fig. 8 shell study (75 strip points, 1 thread) 20.2–21.0 →
+    /// 15.4–15.9 s); a fresh solve otherwise.
+    fn natural_modes(
+        &self,
+        count: usize,
+        prior: Option<(&Modes, &EigenInfo)>,
+    ) -> Result<(Modes, EigenInfo)> {
+        let extendable = |i: &&EigenInfo| {
+            i.method == crate::eigen::EigenMethod::Sparse && i.max_residual <= EXTEND_MAX_RESIDUAL
+        };
+        match prior.filter(|(_, i)| extendable(i)) {
+            Some((m, _)) => self.model.modes_extending(count, &self.opts.eigen, m),
+            None => self.model.modes(count, &self.opts.eigen),
+        }
+    }
+
+    /// The options the bases were made with.
+    pub fn options(&self) -> &FlutterOptions {
+        &self.opts
+    }
+
+    /// The natural modes of the smallest basis and their diagnostics.
+    pub fn modes(&self) -> Result<(&Modes, &EigenInfo)> {
+        self.basis(0).map(|b| (&b.modes, &b.info))
+    }
+
+    /// The flutter boundary in `flow`, on the smallest basis that converges.
+    pub fn flutter(&self, flow: &Flow) -> Result<FlutterResult> {
+        self.flutter_extended(flow, self.opts.extend_past_strong)
+    }
+
+    /// As [`FlutterBases::flutter`] with the final stop `extend_past_strong` in place of
+    /// the options' (a coalescence diagram wants the loci past the flutter onset; a
+    /// sweep point only the first and the first strong coalescence).
+    pub fn flutter_extended(
+        &self,
+        flow: &Flow,
+        extend_past_strong: Option<f64>,
+    ) -> Result<FlutterResult> {
+        flow.validate()?;
+        check_flow_on(self.model, flow)?;
+        check_extension(extend_past_strong)?;
+        let mut prior = Vec::new();
+        let mut pending = None;
+        // The last unconverged basis and its loop: the answer when the next basis
+        // cannot be computed.
+        let mut previous: Option<(&Basis, Reduced, count::CountLoop)> = None;
+        let mut k = 0;
+        loop {
+            let b = match (self.basis(k), previous.take()) {
+                (Ok(b), _) => b,
+                (Err(e), None) => return Err(e),
+                // The next basis could not be computed: the last one stands, unconverged,
+                // and says why.
+                (Err(e), Some((pb, red, lp))) => {
+                    let mut r = count::finish(
+                        self.model,
+                        &red,
+                        pb.info.clone(),
+                        flow,
+                        &self.opts,
+                        lp,
+                        extend_past_strong,
+                    )?;
+                    r.info.basis_error = Some(match self.sizes[k] {
+                        STRIP_SIZE => format!("larger strip basis not computed: {e}"),
+                        s => format!("basis of {s} modes not computed: {e}"),
+                    });
+                    return Ok(r);
+                }
+            };
+            let red = b.modal.reduced(flow);
+            let verify = match is_strip(self.model) {
+                true => count::Verify::No,
+                false => count::Verify::Doubled {
+                    more: self.has_next(k, b),
+                },
+            };
+            let lp = count::count_loop(&red, &self.opts, &prior, pending.take(), verify)?;
+            // Only the basis the loop settles on marches on to the final stop; with no
+            // flutter on any count up to `max_modes`, larger bases are not tried (see
+            // `count_loop`).
+            let none = count::no_flutter_yet(&lp.history) && red.len() >= self.opts.max_modes;
+            if lp.converged || !self.has_next(k, b) || none {
+                return count::finish(
+                    self.model,
+                    &red,
+                    b.info.clone(),
+                    flow,
+                    &self.opts,
+                    lp,
+                    extend_past_strong,
+                );
+            }
+            prior = lp.history.clone();
+            pending = lp.pending;
+            previous = Some((b, red, lp));
+            k += 1;
+        }
+    }
+}
+
+impl Model {
+    /// The flutter boundary of this structure in `flow`.
+    pub fn flutter(&self, flow: &Flow, opts: &FlutterOptions) -> Result<FlutterResult> {
+        flow.validate()?;
+        FlutterBases::new(self, opts)?.flutter(flow)
+    }
+
+    /// As [`Model::flutter`], reusing natural modes already computed (a flow-angle sweep
+    /// shares them).
+    pub fn flutter_with_modes(
+        &self,
+        modes: &Modes,
+        einfo: crate::eigen::EigenInfo,
+        flow: &Flow,
+        opts: &FlutterOptions,
+    ) -> Result<FlutterResult> {
+        flow.validate()?;
+        check_flow_on(self, flow)?;
+        opts.validate()?;
+        let reduced = ModalBasis::new(self, modes)?.reduced(flow);
+        let verify = match is_strip(self) {
+            true => count::Verify::No,
+            false => count::Verify::Doubled { more: false },
+        };
+        count::solve(
+            self,
+            &reduced,
+            einfo,
+            flow,
+            &loop_options(self, opts),
+            verify,
+        )
+    }
+}
