@@ -15,6 +15,9 @@ cargo fmt --all -- --check
 echo "== cargo clippy"
 cargo clippy --workspace --all-targets --release -- -D warnings
 
+echo "== module cycles"
+python3 scripts/check-cycles.py
+
 echo "== cargo test (workspace)"
 cargo test --workspace --release
 
