@@ -48,9 +48,6 @@ KNOWN_CYCLES = {
          "case::model", "case::sweep", "model", "plan"],
         ["output", "output::partial", "run"],
     ],
-    "python/aeroshell": [
-        ["case", "model"],
-    ],
 }
 
 # Comments (block comments unnested), raw/byte/plain strings, char literals ('a' but not 'a).

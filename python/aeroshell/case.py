@@ -9,116 +9,17 @@ every point and return a :class:`SweepResult` whose ``points`` are the records o
 from __future__ import annotations
 
 import json
-import os
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator
 from dataclasses import dataclass, field
-from pathlib import Path
-from typing import TYPE_CHECKING, Any, Union
+from typing import TYPE_CHECKING, Any
 
 from . import _native
-from ._toml import dumps
+from .model import Case, CaseLike
 
 if TYPE_CHECKING:
     import pandas
 
-    from .model import Model
-
 __all__ = ["Case", "CaseLike", "SweepResult", "run_case", "sweep"]
-
-CaseLike = Union["Case", str, "os.PathLike[str]", Mapping[str, Any]]
-"""A path to a case file, a dictionary of its tables, or a :class:`Case`."""
-
-
-class Case:
-    """A validated case: one analysis, or a sweep of analyses. Invalid input raises
-    :class:`~aeroshell.InputError` naming the key (``geometry.widht``, ``mesh.nx``, …)."""
-
-    __slots__ = ("_case",)
-
-    def __init__(self, native: _native.Case) -> None:
-        self._case = native
-
-    @classmethod
-    def load(cls, path: str | os.PathLike[str]) -> Case:
-        """Reads a case file."""
-        p = Path(path)
-        if not p.is_file():
-            raise FileNotFoundError(f"case file not found: {p}")
-        return cls(_native.Case.load(os.fspath(p)))
-
-    @classmethod
-    def from_toml(cls, text: str) -> Case:
-        """Parses TOML text."""
-        return cls(_native.Case(text))
-
-    @classmethod
-    def from_dict(cls, d: Mapping[str, Any]) -> Case:
-        """A case from a dictionary of the file's tables (written as TOML, then read)."""
-        return cls.from_toml(dumps(d))
-
-    @classmethod
-    def of(cls, case: CaseLike) -> Case:
-        """Any accepted form as a :class:`Case`."""
-        if isinstance(case, Case):
-            return case
-        if isinstance(case, Mapping):
-            return cls.from_dict(case)
-        if isinstance(case, (str, os.PathLike)):
-            return cls.load(case)
-        raise TypeError(f"expected a case path, dict or Case, got {type(case).__name__}")
-
-    @property
-    def title(self) -> str:
-        """The case's title."""
-        return self._case.title
-
-    @property
-    def has_sweep(self) -> bool:
-        """True when the case has a ``[sweep]``."""
-        return self._case.has_sweep
-
-    @property
-    def toml(self) -> str:
-        """The TOML text the case was read from."""
-        return self._case.source
-
-    def to_dict(self) -> dict[str, Any]:
-        """The case as read, defaults filled in."""
-        d: dict[str, Any] = self._case.to_dict()
-        return d
-
-    def points(self) -> list[tuple[dict[str, float], Case]]:
-        """The sweep's points in order (last key fastest): the swept values by key and the
-        point's own case (one point with no values without a sweep)."""
-        return [(dict(params), Case(c)) for params, c in self._case.points()]
-
-    def model(self) -> Model:
-        """The :class:`~aeroshell.Model` of a case without a sweep, on the case's mesh (or
-        the default one): the mesh-convergence check of weak coalescences belongs to
-        :func:`run_case` and :func:`sweep` only."""
-        from .model import Model
-
-        return Model.from_case(self)
-
-    def flutter_kwargs(self) -> dict[str, Any]:
-        """The keyword arguments of :meth:`Model.flutter` given by ``[aero]`` and ``[modes]``."""
-        kw: dict[str, Any] = dict(self._case.flutter_kwargs())
-        kw["curvature_correction"] = bool(kw["curvature_correction"])
-        if kw["modes"] is not None:
-            kw["modes"] = int(kw["modes"])
-        return kw
-
-    def __reduce__(self) -> tuple[Any, ...]:
-        return (Case.from_toml, (self.toml,))
-
-    def __repr__(self) -> str:
-        return f"Case(title={self.title!r})"
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, Case) and self.to_dict() == other.to_dict()
-
-    __hash__ = None  # type: ignore[assignment]
-
 
 @dataclass(frozen=True)
 class SweepResult:

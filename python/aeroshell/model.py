@@ -1,22 +1,26 @@
-"""``Model``: a meshed, constrained structure ready for ``modes()`` and ``flutter()``."""
+"""``Model``: a meshed, constrained structure ready for ``modes()`` and ``flutter()``;
+``Case``: a validated case file, whose ``model()`` is a ``Model`` (``Model.from_case``).
+The two refer to each other, so they live in one module; :mod:`aeroshell.case` runs
+cases (``run_case``, ``sweep``) and re-exports ``Case``."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Literal, NamedTuple
+import os
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, Literal, NamedTuple, Union
 
 import numpy as np
 import scipy.sparse
 from numpy.typing import ArrayLike, NDArray
 
 from . import _native
+from ._toml import dumps
 from .flutter import FlutterResult
 from .geometry import BoundaryConditions, Geometry, geometry_from_native
 from .laminate import Laminate
 
-if TYPE_CHECKING:
-    from .case import CaseLike
-
-__all__ = ["Matrices", "Model"]
+__all__ = ["Case", "CaseLike", "Matrices", "Model"]
 
 CircumferentialModel = Literal["symmetric_strip", "cyclic_strip", "full"]
 
@@ -39,6 +43,99 @@ class Matrices(NamedTuple):
 def _csc(parts: tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64], tuple[int, int]]) -> scipy.sparse.csc_matrix:
     data, indices, indptr, shape = parts
     return scipy.sparse.csc_matrix((data, indices, indptr), shape=shape)
+
+
+CaseLike = Union["Case", str, "os.PathLike[str]", Mapping[str, Any]]
+"""A path to a case file, a dictionary of its tables, or a :class:`Case`."""
+
+
+class Case:
+    """A validated case: one analysis, or a sweep of analyses. Invalid input raises
+    :class:`~aeroshell.InputError` naming the key (``geometry.widht``, ``mesh.nx``, …)."""
+
+    __slots__ = ("_case",)
+
+    def __init__(self, native: _native.Case) -> None:
+        self._case = native
+
+    @classmethod
+    def load(cls, path: str | os.PathLike[str]) -> Case:
+        """Reads a case file."""
+        p = Path(path)
+        if not p.is_file():
+            raise FileNotFoundError(f"case file not found: {p}")
+        return cls(_native.Case.load(os.fspath(p)))
+
+    @classmethod
+    def from_toml(cls, text: str) -> Case:
+        """Parses TOML text."""
+        return cls(_native.Case(text))
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any]) -> Case:
+        """A case from a dictionary of the file's tables (written as TOML, then read)."""
+        return cls.from_toml(dumps(d))
+
+    @classmethod
+    def of(cls, case: CaseLike) -> Case:
+        """Any accepted form as a :class:`Case`."""
+        if isinstance(case, Case):
+            return case
+        if isinstance(case, Mapping):
+            return cls.from_dict(case)
+        if isinstance(case, (str, os.PathLike)):
+            return cls.load(case)
+        raise TypeError(f"expected a case path, dict or Case, got {type(case).__name__}")
+
+    @property
+    def title(self) -> str:
+        """The case's title."""
+        return self._case.title
+
+    @property
+    def has_sweep(self) -> bool:
+        """True when the case has a ``[sweep]``."""
+        return self._case.has_sweep
+
+    @property
+    def toml(self) -> str:
+        """The TOML text the case was read from."""
+        return self._case.source
+
+    def to_dict(self) -> dict[str, Any]:
+        """The case as read, defaults filled in."""
+        d: dict[str, Any] = self._case.to_dict()
+        return d
+
+    def points(self) -> list[tuple[dict[str, float], Case]]:
+        """The sweep's points in order (last key fastest): the swept values by key and the
+        point's own case (one point with no values without a sweep)."""
+        return [(dict(params), Case(c)) for params, c in self._case.points()]
+
+    def model(self) -> Model:
+        """The :class:`~aeroshell.Model` of a case without a sweep, on the case's mesh (or
+        the default one): the mesh-convergence check of weak coalescences belongs to
+        :func:`run_case` and :func:`sweep` only."""
+        return Model.from_case(self)
+
+    def flutter_kwargs(self) -> dict[str, Any]:
+        """The keyword arguments of :meth:`Model.flutter` given by ``[aero]`` and ``[modes]``."""
+        kw: dict[str, Any] = dict(self._case.flutter_kwargs())
+        kw["curvature_correction"] = bool(kw["curvature_correction"])
+        if kw["modes"] is not None:
+            kw["modes"] = int(kw["modes"])
+        return kw
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (Case.from_toml, (self.toml,))
+
+    def __repr__(self) -> str:
+        return f"Case(title={self.title!r})"
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Case) and self.to_dict() == other.to_dict()
+
+    __hash__ = None  # type: ignore[assignment]
 
 
 class Model:
@@ -80,8 +177,6 @@ class Model:
     def from_case(cls, case: CaseLike) -> Model:
         """The model of a case file (path), dictionary or :class:`~aeroshell.Case` without
         a ``[sweep]``; its flow settings are in ``model.case.flutter_kwargs()``."""
-        from .case import Case
-
         c = Case.of(case)
         self = cls.__new__(cls)
         self._args = ()
