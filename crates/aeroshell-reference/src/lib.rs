@@ -14,6 +14,9 @@
 //!   flutter at any flow angle;
 //! - [`damping`]: Routh–Hurwitz for two-mode damped systems, closed-form and first-order
 //!   limits of the damped boundary as the damping vanishes;
+//! - [`required_damping`]: the flutter boundary by required structural damping (V-g):
+//!   g = |Im λ| / Re λ of Ω² + β K̄a by a uniform scan and bisection, with the pair's onset and
+//!   the humps below it, for the Ritz models; two-mode closed forms against stiffness damping;
 //! - [`numerics`]: Gauss–Legendre, bubble-weighted Jacobi bases, eigen-solvers and the
 //!   undamped coalescence search shared by the Ritz modules.
 
@@ -22,6 +25,7 @@ pub mod cylinder;
 pub mod damping;
 pub mod navier;
 pub mod numerics;
+pub mod required_damping;
 pub mod ritz_panel;
 pub mod ritz_plate;
 pub mod ritz_shell;

@@ -143,7 +143,7 @@ pub fn panel_frequencies(
 /// K, M and Ka (per unit β, ∫ w δw_x… as in formulation.md: Ka_ij = ∫ N_i ∂1N_j dA) of the
 /// n-th family with m = 1..=mmax, unknowns ordered (U_m, V_m, W_m) per m. Common factors are
 /// kept exact so that β comes out dimensional.
-fn family_matrices(wall: &Wall, g: &PanelGeom, n: usize, mmax: usize) -> [Mat<f64>; 3] {
+pub(crate) fn family_matrices(wall: &Wall, g: &PanelGeom, n: usize, mmax: usize) -> [Mat<f64>; 3] {
     let dim = 3 * mmax;
     let area4 = g.a * g.b / 4.0;
     let mut k = Mat::<f64>::zeros(dim, dim);
