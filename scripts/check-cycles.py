@@ -41,7 +41,6 @@ KNOWN_CYCLES = {
     "crates/aeroshell/src": [
         ["eigen::block", "eigen::dense", "eigen::lanczos", "eigen::ritz", "eigen::shift_invert"],
         ["flutter::damped", "flutter::march", "flutter::result"],
-        ["harmonic", "model"],
     ],
     "crates/aeroshell-sweep/src": [
         ["case", "case::aero", "case::boundary", "case::check", "case::geometry",

@@ -11,8 +11,10 @@
 //! multiply-adds over the table, or one pass per group of modes
 //! ([`HarmonicTable::dominant_many`]).
 
+use crate::assembly::DofMap;
 use crate::element::{FIELD_U, FIELD_V, FIELD_W, NODE_DOFS, gauss_legendre, shape_jets};
-use crate::model::Model;
+use crate::mesh::Mesh;
+use crate::surface::Surface;
 use faer::MatRef;
 
 /// Modes classified per pass over the table by [`HarmonicTable::dominant_many`]: with
@@ -42,21 +44,21 @@ struct Parallel {
     norms: Vec<(f64, f64)>,
 }
 
-/// The quadrature of [`harmonic_content`], tabulated for a model and a set of k.
+/// The quadrature of [`crate::Model::harmonic_content`], tabulated for a mesh and a set
+/// of k ([`crate::Model::harmonic_table`]).
 #[derive(Debug, Clone)]
 pub struct HarmonicTable {
     ks: Vec<usize>,
     periodic: bool,
-    /// The model's DOF count (the index of a constrained term).
+    /// The DOF count (the index of a constrained term).
     dofs: usize,
     parallels: Vec<Parallel>,
 }
 
 impl HarmonicTable {
-    /// Tabulates the parallels of `model`'s mesh for the harmonics `ks`.
-    pub fn new(model: &Model, ks: &[usize]) -> Self {
-        let mesh = model.mesh();
-        let dofs = model.dof_map();
+    /// Tabulates the parallels of `mesh` on `surface`, its DOFs numbered by `dofs`, for
+    /// the harmonics `ks`.
+    pub fn new(surface: &dyn Surface, mesh: &Mesh, dofs: &DofMap, ks: &[usize]) -> Self {
         let rule = gauss_legendre(4);
         let (nx, ny) = (mesh.nx(), mesh.ny());
         let mut parallels = Vec::with_capacity(nx * rule.len());
@@ -75,7 +77,7 @@ impl HarmonicTable {
                     let g = dofs.element(&mesh.element_nodes(e));
                     for &(eta, wy) in &rule {
                         let (a1, th) = rect.point(xi, eta);
-                        let weight = wy * 0.5 * h2 * model.surface().metric(a1, th).a2;
+                        let weight = wy * 0.5 * h2 * surface.metric(a1, th).a2;
                         let jets = shape_jets(xi, eta, h1, h2);
                         let terms = std::array::from_fn(|t| {
                             let (node, k) = (t / 4, t % 4);
@@ -119,7 +121,7 @@ impl HarmonicTable {
     }
 
     /// Share of the field `q`'s norm carried by each tabulated harmonic (see
-    /// [`harmonic_content`]).
+    /// [`crate::Model::harmonic_content`]).
     pub fn content(&self, q: &[f64]) -> Vec<f64> {
         let col = MatRef::from_column_major_slice(q, q.len(), 1);
         self.content_many(col).pop().unwrap_or_default()
@@ -263,42 +265,10 @@ impl HarmonicTable {
     }
 }
 
-/// Share of the field's norm carried by harmonic k, for each k in `ks`:
-/// ∫ dα1 Σ_f ⟨f, g_k⟩²_θ / ⟨g_k, g_k⟩_θ over ∫ dα1 Σ_f ⟨f, f⟩_θ, the θ products taken
-/// along each parallel. On a symmetric strip u and w are even in θ and v is odd, so
-/// g_k = cos kθ for u, w and sin kθ for v (the two are not orthogonal over a half
-/// wave); on a periodic strip both are used for every field.
-pub fn harmonic_content(model: &Model, q: &[f64], ks: &[usize]) -> Vec<f64> {
-    HarmonicTable::new(model, ks).content(q)
-}
-
 /// The multiples of n that a half-wave or cyclic strip carries and
-/// [`dominant_harmonic`] weighs: 0, n, 2n, … 6n.
+/// [`crate::Model::dominant_harmonic`] weighs: 0, n, 2n, … 6n.
 pub fn candidate_harmonics(n: usize) -> Vec<usize> {
     (0..=6).map(|j| j * n).collect()
-}
-
-/// The multiples of n that `model`'s strip carries: the odd ones n, 3n, 5n, … on a
-/// quarter-wave strip (its antisymmetry at θ = π/2n removes 0, 2n, 4n, …, and over a
-/// quarter wave cos kθ of different odd k/n are orthogonal while cos nθ and cos 2nθ
-/// are not), else 0, n, 2n, …; at least up to 13n and 6n, and up to the highest the
-/// strip's ny elements can represent (2 ny multiples of n: each cubic Hermite element
-/// carries about a wave), so that a mode of a higher harmonic is never weighed against
-/// lower ones only and taken for n (a cyclic strip with ny = 64 kept harmonics 7n–9n of a
-/// cone as n-wave modes, and its β_cr came out 67 % low).
-pub fn strip_candidates(model: &Model, n: usize) -> Vec<usize> {
-    let top = (2 * model.mesh().ny()).max(6);
-    if model.is_quarter_strip() {
-        (0..=top.max(6)).map(|j| (2 * j + 1) * n).collect()
-    } else {
-        (0..=top).map(|j| j * n).collect()
-    }
-}
-
-/// The dominant multiple of `n` among those `model`'s strip carries
-/// ([`strip_candidates`]) in a field.
-pub fn dominant_harmonic(model: &Model, q: &[f64], n: usize) -> usize {
-    HarmonicTable::new(model, &strip_candidates(model, n)).dominant(q)
 }
 
 #[cfg(test)]
@@ -307,7 +277,7 @@ mod tests {
     use crate::eigen::EigenOptions;
     use crate::laminate::{Laminate, Material};
     use crate::mesh::{Boundary, EdgeCondition};
-    use crate::model::{CircumferentialModel, Geometry, ModelOptions};
+    use crate::model::{CircumferentialModel, Geometry, Model, ModelOptions};
 
     /// The grouped classification of the lowest 60 modes (not a multiple of the group)
     /// of a symmetric and a cyclic angle-ply strip is the one column at a time, bit for
@@ -333,7 +303,7 @@ mod tests {
             let boundary = Boundary::all(EdgeCondition::SimplySupported);
             let model = Model::new(geometry, lam.clone(), boundary, opts).unwrap();
             let (modes, _) = model.modes(60, &EigenOptions::default()).unwrap();
-            let table = HarmonicTable::new(&model, &candidate_harmonics(n));
+            let table = model.harmonic_table(&candidate_harmonics(n));
             let many = table.content_many(modes.vectors.as_ref());
             let dominant = table.dominant_many(modes.vectors.as_ref());
             assert_eq!(many.len(), modes.len());

@@ -6,7 +6,7 @@ use crate::assembly::{DofMap, Pattern, RowShared};
 use crate::eigen::{EigenInfo, EigenOptions, Modes, modes};
 use crate::element::{NODE_DOFS, element_matrices};
 use crate::error::{Error, Result, positive};
-use crate::harmonic::{HarmonicTable, strip_candidates};
+use crate::harmonic::HarmonicTable;
 use crate::laminate::Laminate;
 use crate::mesh::{Boundary, EdgeCondition, Mesh};
 use crate::surface::{
@@ -469,7 +469,7 @@ impl Model {
     }
 
     /// On an n-wave strip (symmetric or cyclic) of a shell of revolution, n and the
-    /// quadrature that weighs a field's harmonics ([`strip_candidates`]: 0, n, 2n, … up to the mesh; the
+    /// quadrature that weighs a field's harmonics ([`Model::strip_candidates`]: 0, n, 2n, … up to the mesh; the
     /// odd multiples on a quarter-wave strip), tabulated on first use
     /// (every basis of the model classifies its modes with it); `None` otherwise.
     pub(crate) fn strip_harmonics(&self) -> Option<(usize, &HarmonicTable)> {
@@ -486,9 +486,46 @@ impl Model {
             _ => return None,
         };
         self.harmonics
-            .get_or_init(|| Some(HarmonicTable::new(self, &strip_candidates(self, n))))
+            .get_or_init(|| Some(self.harmonic_table(&self.strip_candidates(n))))
             .as_ref()
             .map(|t| (n, t))
+    }
+
+    /// The quadrature of the circumferential harmonics `ks` on this model's mesh.
+    pub fn harmonic_table(&self, ks: &[usize]) -> HarmonicTable {
+        HarmonicTable::new(self.surface(), self.mesh(), self.dof_map(), ks)
+    }
+
+    /// Share of the field's norm carried by harmonic k, for each k in `ks`:
+    /// ∫ dα1 Σ_f ⟨f, g_k⟩²_θ / ⟨g_k, g_k⟩_θ over ∫ dα1 Σ_f ⟨f, f⟩_θ, the θ products taken
+    /// along each parallel. On a symmetric strip u and w are even in θ and v is odd, so
+    /// g_k = cos kθ for u, w and sin kθ for v (the two are not orthogonal over a half
+    /// wave); on a periodic strip both are used for every field.
+    pub fn harmonic_content(&self, q: &[f64], ks: &[usize]) -> Vec<f64> {
+        self.harmonic_table(ks).content(q)
+    }
+
+    /// The multiples of n that this model's strip carries: the odd ones n, 3n, 5n, … on a
+    /// quarter-wave strip (its antisymmetry at θ = π/2n removes 0, 2n, 4n, …, and over a
+    /// quarter wave cos kθ of different odd k/n are orthogonal while cos nθ and cos 2nθ
+    /// are not), else 0, n, 2n, …; at least up to 13n and 6n, and up to the highest the
+    /// strip's ny elements can represent (2 ny multiples of n: each cubic Hermite element
+    /// carries about a wave), so that a mode of a higher harmonic is never weighed against
+    /// lower ones only and taken for n (a cyclic strip with ny = 64 kept harmonics 7n–9n of a
+    /// cone as n-wave modes, and its β_cr came out 67 % low).
+    pub fn strip_candidates(&self, n: usize) -> Vec<usize> {
+        let top = (2 * self.mesh().ny()).max(6);
+        if self.is_quarter_strip() {
+            (0..=top.max(6)).map(|j| (2 * j + 1) * n).collect()
+        } else {
+            (0..=top).map(|j| j * n).collect()
+        }
+    }
+
+    /// The dominant multiple of `n` among those this model's strip carries
+    /// ([`Model::strip_candidates`]) in a field.
+    pub fn dominant_harmonic(&self, q: &[f64], n: usize) -> usize {
+        self.harmonic_table(&self.strip_candidates(n)).dominant(q)
     }
 
     /// True on an n-wave strip whose modes are exactly harmonics of n for this wall: a

@@ -6,7 +6,7 @@ use super::reference::ritz_shell::{ShellGeom, shell_flutter_beta, shell_frequenc
 use super::support::*;
 use aeroshell::eigen::{EigenInfo, EigenOptions, Modes};
 use aeroshell::flutter::{Flow, FlutterOptions, min_over_n};
-use aeroshell::harmonic::{HarmonicTable, candidate_harmonics, dominant_harmonic};
+use aeroshell::harmonic::candidate_harmonics;
 use aeroshell::laminate::Laminate;
 use aeroshell::mesh::{Boundary, EdgeCondition};
 use aeroshell::{CircumferentialModel, Geometry, Model, ModelOptions};
@@ -61,11 +61,7 @@ fn n_wave_frequencies(m: &Model, n: usize, count: usize) -> Vec<f64> {
     (0..modes.len())
         .filter(|&i| modes.omega2[i] > 1e-6 * modes.omega2[modes.len() - 1])
         .filter(|&i| {
-            dominant_harmonic(
-                m,
-                &modes.vectors.col(i).iter().copied().collect::<Vec<_>>(),
-                n,
-            ) == n
+            m.dominant_harmonic(&modes.vectors.col(i).iter().copied().collect::<Vec<_>>(), n) == n
         })
         .map(|i| modes.omega2[i].sqrt())
         .take(count)
@@ -305,7 +301,7 @@ fn n_wave_basis(
 /// modes: those whose dominant multiple of n is n (the flutter basis's own rule).
 fn angle_ply_strip() -> (Model, Modes, EigenInfo) {
     let m = angle_ply_cylinder(CircumferentialModel::CyclicStrip, Some(AP_STRIP_NY));
-    let table = HarmonicTable::new(&m, &candidate_harmonics(AP_N));
+    let table = m.harmonic_table(&candidate_harmonics(AP_N));
     let (modes, info, _) = n_wave_basis(&m, 24, |q| (table.dominant(q) == AP_N).then_some(1.0));
     (m, modes, info)
 }
@@ -316,7 +312,7 @@ fn angle_ply_strip() -> (Model, Modes, EigenInfo) {
 fn angle_ply_full() -> (Model, Modes, EigenInfo, Vec<f64>) {
     let m = angle_ply_cylinder(CircumferentialModel::Full, Some(AP_N * AP_STRIP_NY));
     let ks: Vec<usize> = (0..=AP_N * AP_STRIP_NY / 2).collect();
-    let table = HarmonicTable::new(&m, &ks);
+    let table = m.harmonic_table(&ks);
     let (modes, info, shares) = n_wave_basis(&m, 112, |q| {
         let c = table.content(q);
         let best = (0..ks.len())
