@@ -39,7 +39,6 @@ PY_PACKAGES = ["python/aeroshell"]
 # modules lie within one entry, so any new cycle, or a known one growing, fails.
 KNOWN_CYCLES = {
     "crates/aeroshell/src": [
-        ["eigen::block", "eigen::dense", "eigen::lanczos", "eigen::ritz", "eigen::shift_invert"],
         ["flutter::damped", "flutter::march", "flutter::result"],
     ],
     "crates/aeroshell-sweep/src": [

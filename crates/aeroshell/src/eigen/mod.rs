@@ -8,6 +8,7 @@
 
 pub(crate) mod block;
 mod dense;
+mod factor;
 mod lanczos;
 pub mod nonsymmetric;
 mod ritz;
@@ -15,7 +16,8 @@ mod shift_invert;
 mod tridiagonal;
 
 pub use dense::dense_modes;
-pub use shift_invert::{ShiftInvert, sparse_modes};
+pub use factor::ShiftInvert;
+pub use shift_invert::sparse_modes;
 
 use crate::error::{Error, Result};
 use faer::sparse::SparseColMat;
