@@ -38,9 +38,6 @@ PY_PACKAGES = ["python/aeroshell"]
 # removed: delete each entry when its cycle is gone). A cycle passes only when all of its
 # modules lie within one entry, so any new cycle, or a known one growing, fails.
 KNOWN_CYCLES = {
-    "crates/aeroshell/src": [
-        ["flutter::damped", "flutter::march", "flutter::result"],
-    ],
     "crates/aeroshell-sweep/src": [
         ["case", "case::aero", "case::boundary", "case::check", "case::geometry",
          "case::model", "case::sweep", "model", "plan"],
