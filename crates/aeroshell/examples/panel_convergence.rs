@@ -96,15 +96,15 @@ fn main() {
                             "{:.1} ({:?}, {:.2e})",
                             b * bstar,
                             res.coalescing_modes.unwrap_or((0, 0)),
-                            res.strength.unwrap_or(f64::NAN)
+                            res.critical().map_or(f64::NAN, |c| c.peak_g)
                         )
                     });
                     let wcr = res
                         .omega_cr
                         .map_or("-".into(), |w| format!("{:.2}", w * wstar));
-                    let strong = res.first_strong.as_ref().map_or("none".into(), |c| {
-                        format!("{:.1} ({:?})", c.beta_onset * bstar, c.modes)
-                    });
+                    let strong = res
+                        .beta_g
+                        .map_or("none".into(), |b| format!("{:.1}", b * bstar));
                     let hist: Vec<String> = res
                         .info
                         .history

@@ -764,8 +764,8 @@ fn eigen_non_convergence_is_reported_with_finite_residuals() {
 
 /// The search knobs of `FlutterOptions` other than `beta_max` and `modes` are not checked:
 /// `refine_tolerance: NaN` on this plate moves β_cr from 506.26 to 522.90 without an
-/// error, and NaN `mode_tolerance`, `trusted_fraction`, `strong_threshold` or
-/// `extend_past_strong`, or `min_modes > max_modes`, pass silently.
+/// error, and NaN `mode_tolerance`, `trusted_fraction`, `structural_damping_g` or
+/// `extend_past_boundary`, or `min_modes > max_modes`, pass silently.
 #[test]
 fn flutter_search_knobs_must_be_finite() {
     let m = plate(EdgeCondition::SimplySupported, 2);
@@ -789,15 +789,11 @@ fn flutter_search_knobs_must_be_finite() {
             ..d
         },
         FlutterOptions {
-            strong_threshold: nan,
+            structural_damping_g: Some(nan),
             ..d
         },
         FlutterOptions {
-            extend_past_strong: Some(nan),
-            ..d
-        },
-        FlutterOptions {
-            min_strength: nan,
+            extend_past_boundary: Some(nan),
             ..d
         },
     ] {
@@ -807,19 +803,19 @@ fn flutter_search_knobs_must_be_finite() {
             "{e}"
         );
     }
-    // A negligible level above the strong one would hide strong coalescences.
+    // Negative damping is no structure's.
     let e = m
         .flutter(
             &Flow::default(),
             &FlutterOptions {
-                min_strength: 0.5,
+                structural_damping_g: Some(-0.01),
                 ..d
             },
         )
         .unwrap_err();
     assert!(
-        e.to_string().contains("flutter.min_strength")
-            && e.to_string().contains("flutter.strong_threshold"),
+        e.to_string()
+            .contains("flutter.structural_damping_g must be >= 0, got -0.01"),
         "{e}"
     );
 }

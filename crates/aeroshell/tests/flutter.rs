@@ -11,13 +11,27 @@ use aeroshell::laminate::Laminate;
 use aeroshell::mesh::EdgeCondition;
 
 fn flutter(lam: Laminate, edge: EdgeCondition, nx: usize, psi: f64) -> FlutterResult {
+    flutter_at_g(lam, edge, nx, psi, None)
+}
+
+/// As [`flutter`] at structural damping `g` (`None`: the default).
+fn flutter_at_g(
+    lam: Laminate,
+    edge: EdgeCondition,
+    nx: usize,
+    psi: f64,
+    g: Option<f64>,
+) -> FlutterResult {
     square_plate(lam, edge, nx)
         .flutter(
             &Flow {
                 flow_angle_deg: psi,
                 ..Default::default()
             },
-            &FlutterOptions::default(),
+            &FlutterOptions {
+                structural_damping_g: g,
+                ..Default::default()
+            },
         )
         .unwrap()
 }
@@ -107,10 +121,11 @@ fn seed_table2_against_ritz() {
 
 /// A complex interval that one march step would span is found: the clamped [0] plate of
 /// the seed's Fig. 1 (E1/E2 = 5) has modes 3–4 complex from β ≈ 104 to 132 (a weak hump,
-/// strength 1.2e-3), before the strong modes 1–3 onset at ≈ 287.5. One step went from 35
-/// to 141 and the pair came out swapped; the loop reported 287.5 from 40 modes on. Now
-/// the hump is β_cr at every count of the loop from 12 on (within 0.5 %), with the strong
-/// onset beside it as `first_strong`. Against the independent Ritz solution (10 × 10
+/// peak g ≈ 2.5e-3), before the strong modes 1–3 onset at ≈ 287.5. One march step can
+/// span the whole interval (from 35 to 141, the pair swapped). At g = 0 the hump is β_cr
+/// at every count of the loop from 12 on (within 0.5 %); at the default g = 0.01 it is a
+/// hump below β_g, listed with its peak, and β_cr is the strong onset. Against the
+/// independent Ritz solution (10 × 10
 /// functions, full Ritz space, its own march with steps ≤ 10 % of β; 12 × 12 agrees to
 /// 2e-6): the onset is set by the 2.7 % gap between modes 3 and 4, which the mesh resolves
 /// less well than the frequencies themselves (8 × 8: gap 90.1 rad/s against 94.3), so it
@@ -121,14 +136,16 @@ fn hump_inside_one_step_is_found() {
     let m = aeroshell::laminate::Material::new(5.0e6, 1.0e6, 0.35e6, 0.3, 0.15e-3).unwrap();
     let wall = Wall::from_plies(m.e1, m.e2, m.g12, m.nu12, m.rho, &[0.0], 0.1);
     let (ritz, _) = plate_flutter(&wall, 10.0, 10.0, true, 10, 0.0).unwrap();
-    let solve = |nx: usize| {
-        flutter(
+    let solve_at = |nx: usize, g: Option<f64>| {
+        flutter_at_g(
             Laminate::from_angles(m, &[0.0], 0.1).unwrap(),
             EdgeCondition::Clamped,
             nx,
             0.0,
+            g,
         )
     };
+    let solve = |nx: usize| solve_at(nx, Some(0.0));
     let r = solve(8);
     let fe = r.beta_cr.unwrap();
     let history: Vec<_> = r
@@ -138,20 +155,29 @@ fn hump_inside_one_step_is_found() {
         .map(|s| (s.modes, s.beta_cr))
         .collect();
     println!(
-        "clamped [0], 8 x 8: {fe:.3} {:?} strength {:?}, first strong {:?}; Ritz {ritz:.3}; {history:?}",
+        "clamped [0], 8 x 8, g = 0: {fe:.3} {:?}; Ritz {ritz:.3}; {history:?}",
         r.coalescing_modes,
-        r.strength,
-        r.first_strong.as_ref().map(|c| (c.modes, c.beta_onset))
     );
     assert_eq!(r.coalescing_modes, Some((3, 4)));
+    assert_eq!(r.beta_g, r.beta_cr, "g = 0: beta_g is the first onset");
     for s in r.info.history.iter().filter(|s| s.modes >= 12) {
         assert!(rel(s.beta_cr.unwrap(), fe) < 5e-3, "{history:?}");
     }
-    let strong = r.first_strong.expect("a strong coalescence");
-    assert!(
-        strong.beta_onset > 2.5 * fe && strong.strength > 0.01,
-        "{strong:?}"
+    let d = solve_at(8, None);
+    let hump = d
+        .humps
+        .iter()
+        .find(|h| h.modes == (3, 4))
+        .expect("the hump below beta_g");
+    println!(
+        "g = 0.01: beta_cr {:?} ({:?}), beta_g {:?}; hump {hump:?}",
+        d.beta_cr, d.coalescing_modes, d.beta_g
     );
+    assert!(rel(hump.beta_onset, fe) < 1e-5, "{hump:?}");
+    assert!(hump.peak_g > 0.0 && hump.peak_g < 0.01, "{hump:?}");
+    assert!(hump.beta_end.is_some_and(|e| e < d.beta_cr.unwrap()));
+    assert!(d.beta_cr.unwrap() > 2.5 * fe, "{:?}", d.beta_cr);
+    assert!(d.beta_g.unwrap() > d.beta_cr.unwrap());
     let fine: Vec<f64> = [12, 16].map(|nx| solve(nx).beta_cr.unwrap()).to_vec();
     println!("12 x 12: {:.3}, 16 x 16: {:.3}", fine[0], fine[1]);
     assert!(fe < fine[0] && fine[0] < fine[1] && fine[1] < ritz);
@@ -341,14 +367,14 @@ fn modal_boundary_matches_full_order() {
     );
 }
 
-/// The search ends at the first strong coalescence by default; `extend_past_strong`
-/// carries the same march on (β_cr, the first strong coalescence and the first
-/// intervals unchanged, more intervals and loci beyond), and `None` searches to the
-/// limit. Checked on the clamped cross-ply plate, whose first coalescence is strong, and
-/// on a graphite-epoxy [0/0/0/90]s cylinder strip at n = 18 (the seed's Fig. 8 wall at
-/// θ = 0), whose first coalescence is a weak one below the strong one.
+/// The search ends at β_g by default; `extend_past_boundary` carries the same march on
+/// (β_cr, β_g and the first intervals unchanged, more intervals and loci beyond), and
+/// `None` searches to the limit. Checked on the clamped cross-ply plate and on a
+/// graphite-epoxy [0/0/0/90]s cylinder strip at n = 18 (the seed's Fig. 8 wall at
+/// θ = 0), whose first coalescence is weak (growth 1e-3 of its frequency just past
+/// onset) and still reaches g = 0.01.
 #[test]
-fn search_stops_at_the_first_strong_onset_unless_extended() {
+fn search_stops_at_beta_g_unless_extended() {
     use aeroshell::flutter::FlutterBases;
     let plate = square_plate(
         Laminate::from_layup(boron_epoxy(), "[(0/90)2]s", 0.1, &[]).unwrap(),
@@ -360,43 +386,38 @@ fn search_stops_at_the_first_strong_onset_unless_extended() {
         18,
     );
     let opts = FlutterOptions::default();
-    for (name, model, weak_first) in [("plate", &plate, false), ("cylinder", &cylinder, true)] {
+    for (name, model) in [("plate", &plate), ("cylinder", &cylinder)] {
         let bases = FlutterBases::new(model, &opts).unwrap();
         let flow = Flow::default();
         let at = bases.flutter(&flow).unwrap();
         let past = bases.flutter_extended(&flow, Some(1.5)).unwrap();
         let all = bases.flutter_extended(&flow, None).unwrap();
-        let strong = at.first_strong.clone().expect("a strong coalescence");
+        let beta_g = at.beta_g.expect("a boundary");
         println!(
-            "{name}: beta_cr {:?} strength {:?}, first strong {} ({:.3}); {} / {} / {} intervals",
+            "{name}: beta_cr {:?} beta_g {beta_g}, humps {:?}; {} / {} / {} intervals",
             at.beta_cr,
-            at.strength,
-            strong.beta_onset,
-            strong.strength,
+            at.humps
+                .iter()
+                .map(|h| (h.modes, h.beta_onset, h.peak_g))
+                .collect::<Vec<_>>(),
             at.coalescences.len(),
             past.coalescences.len(),
             all.coalescences.len()
         );
-        assert_eq!(at.strength.unwrap() < opts.strong_threshold, weak_first);
-        assert_eq!(at.info.beta_searched, strong.beta_onset);
-        assert_eq!(
-            at.coalescences.last().map(|c| c.beta_onset),
-            Some(strong.beta_onset),
-            "the first strong onset ends the default search"
-        );
-        assert!(
-            at.coalescences[..at.coalescences.len() - 1]
-                .iter()
-                .all(|c| c.strength < opts.strong_threshold)
-        );
-        let limit = (1.5 * strong.beta_onset).min(at.info.beta_max);
+        assert!(at.humps.iter().all(|h| h.peak_g < 0.01));
+        assert!(at.info.beta_searched >= beta_g);
+        assert!(at.beta_cr.unwrap() <= beta_g);
+        let limit = (1.5 * beta_g).min(at.info.beta_max);
         assert!(rel(past.info.beta_searched, limit) < 1e-12);
         assert_eq!(all.info.beta_searched, all.info.beta_max);
         for r in [&past, &all] {
             assert_eq!(r.beta_cr, at.beta_cr);
-            assert_eq!(r.first_strong, at.first_strong);
+            assert_eq!(r.beta_g, at.beta_g);
             assert_eq!(r.info.history, at.info.history);
-            assert_eq!(r.coalescences[..at.coalescences.len()], at.coalescences[..]);
+            let k = at.coalescences.len();
+            for (x, y) in r.coalescences[..k].iter().zip(&at.coalescences) {
+                assert_eq!((x.modes, x.beta_onset), (y.modes, y.beta_onset));
+            }
             assert!(r.loci.beta.len() > at.loci.beta.len());
         }
         assert!(all.coalescences.len() >= past.coalescences.len());
@@ -404,13 +425,12 @@ fn search_stops_at_the_first_strong_onset_unless_extended() {
 }
 
 /// A clamped 2 : 1 aluminium plate with the flow along its short side (a = 10, b = 20):
-/// near-crossings of nearly uncoupled higher modes open negligible coalescences
-/// (strength ~1e-5) whose β depends on the mesh and basis (FE: 422 on 8², 172 on 16 × 32,
-/// 65 on 24²; the Ritz reference with 12 × 12 functions finds one at 91 between modes
-/// near ω = 12 700 rad/s); they are listed but are not β_cr. β_cr on the default mesh
-/// (8 × 16) is the first significant coalescence (modes 5–6, strength 5e-3), converged
-/// in mode count, and within 0.1 % of the 16 × 32 mesh's (measured 0.06 %; there the
-/// loop ends 0.104 % short of its 0.1 % tolerance over 60–120 modes).
+/// near-crossings of nearly uncoupled higher modes open humps (peak g ~1e-5) whose β
+/// depends on the mesh and basis (FE: 422 on 8², 172 on 16 × 32, 65 on 24²; the Ritz
+/// reference with 12 × 12 functions finds one at 91 between modes near ω = 12 700 rad/s);
+/// they are listed as humps and are not β_cr. β_cr on the default mesh (8 × 16) is the
+/// onset of modes 5–6, which reach g = 0.01, converged in mode count, and within 0.1 %
+/// of the 16 × 32 mesh's.
 #[test]
 fn oblong_clamped_plate_ignores_negligible_crossings() {
     use aeroshell::mesh::Boundary;
@@ -434,21 +454,22 @@ fn oblong_clamped_plate_ignores_negligible_crossings() {
         let r = model.flutter(&Flow::default(), &opts).unwrap();
         let beta = r.beta_cr.unwrap();
         println!(
-            "clamped 10 x 20 on {} x {}: beta_cr {beta:.3} modes {:?} strength {:?}, converged {}; before it {:?}",
+            "clamped 10 x 20 on {} x {}: beta_cr {beta:.3} modes {:?} peak g {:?}, converged {}; before it {:?}",
             model.mesh().nx(),
             model.mesh().ny(),
             r.coalescing_modes,
-            r.strength,
+            r.critical().map(|c| c.peak_g),
             r.info.converged,
             r.coalescences
                 .iter()
                 .take_while(|c| c.beta_onset < beta)
-                .map(|c| (c.modes, c.beta_onset, c.strength))
+                .map(|c| (c.modes, c.beta_onset, c.peak_g))
                 .collect::<Vec<_>>()
         );
-        assert!(r.strength.unwrap() >= 1e-3);
+        assert!(r.critical().unwrap().peak_g >= 0.01);
         for c in r.coalescences.iter().take_while(|c| c.beta_onset < beta) {
-            assert!(c.strength < opts.min_strength, "{c:?} below beta_cr");
+            assert!(c.peak_g < 1e-3, "{c:?} below beta_cr");
+            assert!(r.humps.contains(c), "{c:?} is a hump");
         }
         ((model.mesh().nx(), model.mesh().ny()), r)
     };
@@ -457,7 +478,7 @@ fn oblong_clamped_plate_ignores_negligible_crossings() {
     assert!(coarse.info.converged, "{:?}", coarse.info.history);
     let (_, fine) = solve(Some((16, 32)));
     assert!(
-        fine.coalescences[0].strength < opts.min_strength,
+        fine.coalescences[0].peak_g < 1e-3 && !fine.humps.is_empty(),
         "the fine mesh has a negligible crossing first"
     );
     let (b0, b1) = (coarse.beta_cr.unwrap(), fine.beta_cr.unwrap());
@@ -498,8 +519,11 @@ fn oblong_plates_against_ritz() {
         let (ritz, _) = plate_flutter(&wall, a, b, clamped, 12, 0.0).unwrap();
         let fe = r.beta_cr.unwrap();
         println!(
-            "{a} x {b} {edge:?}: FE {fe:.4} ({:?}, strength {:?}, {} modes, converged {}), Ritz {ritz:.4}",
-            r.coalescing_modes, r.strength, r.info.modes_used, r.info.converged
+            "{a} x {b} {edge:?}: FE {fe:.4} ({:?}, peak g {:?}, {} modes, converged {}), Ritz {ritz:.4}",
+            r.coalescing_modes,
+            r.critical().map(|c| c.peak_g),
+            r.info.modes_used,
+            r.info.converged
         );
         assert!(r.info.converged, "{:?}", r.info.history);
         assert!(rel(fe, ritz) < 3e-3, "{a} x {b}: FE {fe} Ritz {ritz}");
@@ -600,8 +624,9 @@ fn angle_ply_plates_against_ritz() {
         let r = flutter(lam, edge, 8, 0.0);
         let fe = r.beta_cr.unwrap();
         println!(
-            "[±45]2s {edge:?}: FE {fe:.4} ({:?}, strength {:?}), Ritz {ritz:.4}",
-            r.coalescing_modes, r.strength
+            "[±45]2s {edge:?}: FE {fe:.4} ({:?}, peak g {:?}), Ritz {ritz:.4}",
+            r.coalescing_modes,
+            r.critical().map(|c| c.peak_g)
         );
         assert!(r.info.converged, "{:?}", r.info.history);
         assert!(rel(fe, ritz) < 1e-3, "FE {fe} Ritz {ritz}");
@@ -668,6 +693,7 @@ fn two_mode_damped(k: [[f64; 2]; 2], c0: [f64; 2], flow: &Flow) -> DampedBoundar
         beta_max,
         FlutterOptions::default().refine_tolerance,
         2,
+        0.0,
     )
     .unwrap()
 }
@@ -914,8 +940,9 @@ fn march_agrees_with_a_uniform_scan() {
             beta_max: 4.0 * wmax / ka.norm_l2(),
             refine_tolerance: 1e-6,
             record_loci: false,
-            stop: Stop::FirstOnset { min_strength: 0.0 },
+            stop: Stop::AtG,
             trusted,
+            g: 0.0,
         };
         let (found, _) = coalescences(om, ka.as_ref(), &search).unwrap();
         let march = found[0].beta_onset;
@@ -944,8 +971,8 @@ fn march_agrees_with_a_uniform_scan() {
             }
         }
         println!(
-            "{name}: march {march:.6} ({:?}, strength {:.1e}), scan {hi:.6}",
-            found[0].modes0, found[0].strength
+            "{name}: march {march:.6} ({:?}), scan {hi:.6}",
+            found[0].modes0
         );
         assert!(rel(march, hi) < 1e-5, "{name}: march {march} scan {hi}");
     }
@@ -955,8 +982,7 @@ fn march_agrees_with_a_uniform_scan() {
 /// that it deflects in cylindrical bending exactly) diverges statically: its first
 /// branch's ω² passes through zero at the beam value λ = β a³/D = 6.3297 (closed form,
 /// `reference::beam`; FE and modal truncation give ≤ 1e-4 on the default 8 × 8 mesh,
-/// measured 5e-6). The pair that later meets at ω² < 0 is no flutter (strength 0, never
-/// β_cr). Clamped at the leading edge instead, the same panel flutters and never diverges.
+/// measured 5e-6). The pair that later meets at ω² < 0 is no flutter (never β_cr). Clamped at the leading edge instead, the same panel flutters and never diverges.
 #[test]
 fn trailing_edge_clamped_panel_diverges_at_the_beam_value() {
     use super::reference::beam::divergence_lambda;
@@ -997,7 +1023,6 @@ fn trailing_edge_clamped_panel_diverges_at_the_beam_value() {
     assert_eq!(div.mode, 1);
     for c in &r.coalescences {
         if c.omega == 0.0 {
-            assert_eq!(c.strength, 0.0, "{c:?}");
             assert_ne!(r.beta_cr, Some(c.beta_onset), "{c:?}");
         }
     }

@@ -115,11 +115,11 @@ fn ss_mesh_study() {
                         .fold(0.0f64, f64::max);
                     let fl = fe_flutter(&model);
                     println!(
-                        "  mesh {n}²: max rel err of 8 ω {err:.2e}; β_cr {:.6e} rel {:.2e} modes {:?} strength {:?} (N {}, conv {})",
+                        "  mesh {n}²: max rel err of 8 ω {err:.2e}; β_cr {:.6e} rel {:.2e} modes {:?} peak g {:?} (N {}, conv {})",
                         fl.beta_cr.unwrap_or(f64::NAN),
                         rel(fl.beta_cr.unwrap_or(f64::NAN), rb.0),
                         fl.coalescing_modes,
-                        fl.strength,
+                        fl.critical().map(|c| c.peak_g),
                         fl.info.modes_used,
                         fl.info.converged
                     );
@@ -521,7 +521,7 @@ fn clamped_ritz_study() {
             .unwrap();
             let fl = fe_flutter(&model);
             println!(
-                "   FE {:?}: ω {:?} β {:?} modes {:?} strength {:?} N {} conv {}",
+                "   FE {:?}: ω {:?} β {:?} modes {:?} peak g {:?} N {} conv {}",
                 (model.mesh().x.len() - 1, model.mesh().y.len() - 1),
                 fl.frequencies
                     .iter()
@@ -530,7 +530,7 @@ fn clamped_ritz_study() {
                     .collect::<Vec<_>>(),
                 fl.beta_cr,
                 fl.coalescing_modes,
-                fl.strength,
+                fl.critical().map(|c| c.peak_g),
                 fl.info.modes_used,
                 fl.info.converged
             );

@@ -222,9 +222,9 @@ fn clamped_and_laminated_cylinder_flutter_matches_ritz() {
             let fe = r.beta_cr.unwrap();
             let (rb, _) = shell_flutter_beta(wall, &geom, n, 28);
             println!(
-                "{name} n = {n}: FE {fe:.4} ({:?}, strength {:.2e}, {} modes, converged {}), Ritz {rb:.4}",
+                "{name} n = {n}: FE {fe:.4} ({:?}, peak g {:.2e}, {} modes, converged {}), Ritz {rb:.4}",
                 r.coalescing_modes,
-                r.strength.unwrap(),
+                r.critical().map_or(f64::NAN, |c| c.peak_g),
                 r.info.modes_used,
                 r.info.converged
             );
@@ -755,7 +755,9 @@ fn cone_survey_against_ritz() {
                         .flutter(&Flow::default(), &FlutterOptions::default())
                         .unwrap();
                     total += 1;
-                    let alone = r.strength.is_some_and(|s| s >= 0.01)
+                    let alone = r
+                        .critical()
+                        .is_some_and(|c| Some(c.beta_onset) == r.beta_cr)
                         && r.info.circumferential_purity.is_some_and(|p| p >= 0.99999)
                         && r.info.converged;
                     let err = rel(r.beta_cr.unwrap_or(f64::NAN), c.beta);

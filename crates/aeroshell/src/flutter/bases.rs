@@ -263,20 +263,20 @@ impl<'m> FlutterBases<'m> {
 
     /// The flutter boundary in `flow`, on the smallest basis that converges.
     pub fn flutter(&self, flow: &Flow) -> Result<FlutterResult> {
-        self.flutter_extended(flow, self.opts.extend_past_strong)
+        self.flutter_extended(flow, self.opts.extend_past_boundary)
     }
 
-    /// As [`FlutterBases::flutter`] with the final stop `extend_past_strong` in place of
+    /// As [`FlutterBases::flutter`] with the final stop `extend_past_boundary` in place of
     /// the options' (a coalescence diagram wants the loci past the flutter onset; a
-    /// sweep point only the first and the first strong coalescence).
+    /// sweep point only β_g).
     pub fn flutter_extended(
         &self,
         flow: &Flow,
-        extend_past_strong: Option<f64>,
+        extend_past_boundary: Option<f64>,
     ) -> Result<FlutterResult> {
         flow.validate()?;
         check_flow_on(self.model, flow)?;
-        check_extension(extend_past_strong)?;
+        check_extension(extend_past_boundary)?;
         let mut prior = Vec::new();
         let mut pending = None;
         // The last unconverged basis and its loop: the answer when the next basis
@@ -297,7 +297,7 @@ impl<'m> FlutterBases<'m> {
                         flow,
                         &self.opts,
                         lp,
-                        extend_past_strong,
+                        extend_past_boundary,
                     )?;
                     r.info.basis_error = Some(match self.sizes[k] {
                         STRIP_SIZE => format!("larger strip basis not computed: {e}"),
@@ -313,7 +313,8 @@ impl<'m> FlutterBases<'m> {
                     more: self.has_next(k, b),
                 },
             };
-            let lp = count::count_loop(&red, &self.opts, &prior, pending.take(), verify)?;
+            let g = self.opts.damping_g(flow);
+            let lp = count::count_loop(&red, &self.opts, &prior, pending.take(), verify, g)?;
             // Only the basis the loop settles on marches on to the final stop; with no
             // flutter on any count up to `max_modes`, larger bases are not tried (see
             // `count_loop`).
@@ -326,7 +327,7 @@ impl<'m> FlutterBases<'m> {
                     flow,
                     &self.opts,
                     lp,
-                    extend_past_strong,
+                    extend_past_boundary,
                 );
             }
             prior = lp.history.clone();

@@ -1,9 +1,9 @@
-//! The mode-count loop: a basis's counts marched to their first onset until β_cr
-//! agrees, then the settled count carried on to the final stop (damped boundary,
+//! The mode-count loop: a basis's counts marched to β_g until it agrees, then the
+//! settled count carried on to the final stop (humps and warnings, damped boundary,
 //! flutter mode, optional full-order check).
 
 use super::damped::damped_boundary;
-use super::march::{CoalescenceSearch, March, Stop, first_at_least};
+use super::march::{CoalescenceSearch, GCrossing, March, Stop};
 use super::result::{
     Coalescence, Divergence, FlutterInfo, FlutterMode, FlutterResult, ModeCountStep,
 };
@@ -42,9 +42,14 @@ pub(super) fn mode_counts(opts: &FlutterOptions, available: usize) -> Vec<usize>
     v
 }
 
-/// The headline coalescence: the first at least `min_strength` strong.
-fn headline<'a>(found: &'a [Coalescence], opts: &FlutterOptions) -> Option<&'a Coalescence> {
-    first_at_least(found, opts.min_strength)
+/// One count's boundary: β_g and the onset of its interval.
+fn step_of(n: usize, march: &March) -> ModeCountStep {
+    let c = march.crossing();
+    ModeCountStep {
+        modes: n,
+        beta_g: c.map(|c| c.beta),
+        beta_cr: c.map(|c| march.found()[c.interval].beta_onset),
+    }
 }
 
 /// Branches trusted in a basis of n modes (at least 2).
@@ -64,7 +69,7 @@ fn sub(m: &Mat<f64>, n: usize) -> Mat<f64> {
 /// answer of the largest count.
 fn agree(history: &[ModeCountStep], tol: f64) -> bool {
     match history {
-        [.., a, b, c] => close(a.beta_cr, c.beta_cr, tol) && close(b.beta_cr, c.beta_cr, tol),
+        [.., a, b, c] => close(a.beta_g, c.beta_g, tol) && close(b.beta_g, c.beta_g, tol),
         _ => false,
     }
 }
@@ -79,7 +84,7 @@ fn close(a: Option<f64>, c: Option<f64>, tol: f64) -> bool {
 
 /// Whether no count of `history` found flutter (none at all when it is empty).
 pub(super) fn no_flutter_yet(history: &[ModeCountStep]) -> bool {
-    history.iter().all(|s| s.beta_cr.is_none())
+    history.iter().all(|s| s.beta_g.is_none())
 }
 
 /// The mode-count loop on one basis: every count marched to its first onset.
@@ -163,18 +168,17 @@ pub(super) fn count_loop(
     prior: &[ModeCountStep],
     pending_in: Option<ModeCountStep>,
     verify: Verify,
+    g: f64,
 ) -> Result<CountLoop> {
     let nk = red.len();
     let beta_max = search_limit(red, opts)?;
-    let first_onset = Stop::FirstOnset {
-        min_strength: opts.min_strength,
-    };
     let search = |n: usize| CoalescenceSearch {
         beta_max,
         refine_tolerance: opts.refine_tolerance,
         record_loci: true,
-        stop: first_onset,
+        stop: Stop::AtG,
         trusted: trusted(opts, n),
+        g,
     };
     let fixed = opts.modes.is_some();
     let mut history: Vec<ModeCountStep> = if fixed { Vec::new() } else { prior.to_vec() };
@@ -230,22 +234,19 @@ pub(super) fn count_loop(
             },
         };
         let mut march = March::new(&red.modes.omega2[..n], sub(&red.ka, n).as_ref(), &search(n));
-        if let Some(b) = history.last().and_then(|s| s.beta_cr) {
+        if let Some(b) = history.last().and_then(|s| s.beta_g) {
             march.guide(b);
         }
-        march.run(first_onset)?;
+        march.run(Stop::AtG)?;
         if !rerun {
-            history.push(ModeCountStep {
-                modes: n,
-                beta_cr: headline(march.found(), opts).map(|c| c.beta_onset),
-            });
+            history.push(step_of(n, &march));
         }
         chosen = Some((n, march));
         if !fixed {
-            let last = history.last().and_then(|s| s.beta_cr);
+            let last = history.last().and_then(|s| s.beta_g);
             if verifying {
                 // The verification count: settled if it agrees, a new count otherwise.
-                let verified = pending.take().and_then(|p| p.beta_cr);
+                let verified = pending.take().and_then(|p| p.beta_g);
                 converged = close(verified, last, opts.mode_tolerance);
             } else if pending.is_some() {
                 // An ordinary count while the verification waits for a larger basis.
@@ -289,13 +290,22 @@ pub(super) fn solve(
     opts: &FlutterOptions,
     verify: Verify,
 ) -> Result<FlutterResult> {
-    let lp = count_loop(red, opts, &[], None, verify)?;
-    finish(model, red, einfo, flow, opts, lp, opts.extend_past_strong)
+    let g = opts.damping_g(flow);
+    let lp = count_loop(red, opts, &[], None, verify, g)?;
+    finish(model, red, einfo, flow, opts, lp, opts.extend_past_boundary)
 }
 
-/// The settled basis carries its march on from the first onset to the final stop
-/// (`extend` × the first strong onset, or the limit when `None`), then the damped
-/// boundary, the flutter mode and the optional full-order check.
+/// Relative gap of two natural ω² below which a pair is degenerate at β = 0: one that
+/// turns complex at once (the helical pair of an angle-ply shell of revolution) and has
+/// no onset of its own.
+const DEGENERATE_GAP: f64 = 1e-6;
+
+/// A hump's peak g at or above this share of the structural g draws a warning.
+const HUMP_WARNING_SHARE: f64 = 0.5;
+
+/// The settled basis carries its march on from β_g to the final stop (`extend` × β_g,
+/// or the limit when `None`), then the humps and warnings, the damped boundary, the
+/// flutter mode and the optional full-order check.
 pub(super) fn finish(
     model: &Model,
     red: &Reduced,
@@ -313,17 +323,16 @@ pub(super) fn finish(
         n,
         beta_max,
     } = lp;
-    let stop = extend.map_or(Stop::Limit, |extend| Stop::FirstStrong {
-        threshold: opts.strong_threshold,
-        extend,
-    });
+    let g = opts.damping_g(flow);
+    let stop = extend.map_or(Stop::Limit, |extend| Stop::PastG { extend });
     march.run(stop)?;
     let beta_searched = march.beta();
+    let crossing: Option<GCrossing> = march.crossing().copied();
     let divergence = march.divergences().first().map(|d| Divergence {
         mode: red.modes.kept[d.branch] + 1,
         ..d.clone()
     });
-    let (mut found, loci) = march.finish();
+    let (mut found, loci) = march.finish()?;
     // Branch indices → natural-mode numbers.
     for c in &mut found {
         c.modes = (
@@ -331,15 +340,47 @@ pub(super) fn finish(
             red.modes.kept[c.modes0.1] + 1,
         );
     }
-    let first = headline(&found, opts).cloned();
-    let first_strong = first_at_least(&found, opts.strong_threshold).cloned();
+    let critical = crossing.map(|x| x.interval);
+    let first = critical.map(|k| found[k].clone());
+    let omega2 = &red.modes.omega2[..n];
+    // A pair degenerate at β = 0 that turns complex at once has no onset: β_cr = β_g.
+    let from_zero = first.as_ref().is_some_and(|c| {
+        let (a, b) = (omega2[c.modes0.0], omega2[c.modes0.1]);
+        (b - a).abs() <= DEGENERATE_GAP * a.abs().max(b.abs())
+    });
+    let beta_g = crossing.map(|x| x.beta);
+    let undamped_beta_cr = match from_zero {
+        true => beta_g,
+        false => first.as_ref().map(|c| c.beta_onset),
+    };
+    let humps: Vec<Coalescence> = found
+        .iter()
+        .enumerate()
+        .filter(|&(k, c)| Some(k) != critical && beta_g.is_none_or(|b| c.beta_onset < b))
+        .map(|(_, c)| c.clone())
+        .collect();
+    let mut warnings = Vec::new();
+    if from_zero && let Some(c) = &first {
+        warnings.push(format!(
+            "modes {}-{} are complex from beta = 0+ (a degenerate pair, e.g. a helical pair of an angle-ply shell of revolution): no coalescence onset, beta_cr = beta_g",
+            c.modes.0, c.modes.1
+        ));
+    }
+    if g > 0.0 {
+        for h in humps.iter().filter(|h| h.peak_g >= HUMP_WARNING_SHARE * g) {
+            warnings.push(format!(
+                "hump of modes {}-{} (onset beta {:.6e}, peak g {:.3e}) within a factor 2 of structural_damping_g = {g}: the boundary depends on the chosen g",
+                h.modes.0, h.modes.1, h.beta_onset, h.peak_g
+            ));
+        }
+    }
     let ka = sub(&red.ka, n);
     let damped = if flow.damping.is_some() || flow.damping_ratio > 0.0 {
         // The whole basis, with roots that live on its untrusted top ignored (they give
         // truncation artefacts here as they do undamped).
         let c0 = sub(red.c0(), n);
         Some(damped_boundary(
-            &red.modes.omega2[..n],
+            omega2,
             ka.as_ref(),
             c0.as_ref(),
             flow,
@@ -347,13 +388,21 @@ pub(super) fn finish(
             beta_max,
             opts.refine_tolerance,
             trusted(opts, n),
+            g,
         )?)
     } else {
         None
     };
-    let mode = match &first {
-        Some(c) => Some(flutter_mode(red, &ka, n, c)?),
-        None => None,
+    let mode = match (&first, crossing) {
+        (Some(c), Some(x)) if from_zero => Some(flutter_mode(red, &ka, n, x.beta, x.lam)?),
+        (Some(c), _) => Some(flutter_mode(
+            red,
+            &ka,
+            n,
+            c.beta_onset * (1.0 + 1e-4),
+            c64::new(c.omega * c.omega, 0.0),
+        )?),
+        _ => None,
     };
     let full_order_beta = match (&first, opts.full_order_check) {
         (Some(c), true) => super::full_order::full_order_beta(model, flow, c.beta_onset)?,
@@ -366,19 +415,35 @@ pub(super) fn finish(
             .reduce(f64::min),
         _ => None,
     };
+    let omega_g = crossing.map(|x| x.lam.sqrt().re);
+    // With damping in the flow the headline is the damped system's.
+    let (beta_cr, omega_cr, beta_g, omega_g) = match &damped {
+        Some(d) => (d.beta, d.omega, d.beta_g, d.omega_g),
+        None => (
+            undamped_beta_cr,
+            match from_zero {
+                true => omega_g,
+                false => first.as_ref().map(|c| c.omega),
+            },
+            beta_g,
+            omega_g,
+        ),
+    };
     Ok(FlutterResult {
-        beta_cr: first.as_ref().map(|c| c.beta_onset),
-        omega_cr: first.as_ref().map(|c| c.omega),
+        beta_cr,
+        omega_cr,
         coalescing_modes: first.as_ref().map(|c| c.modes),
-        strength: first.as_ref().map(|c| c.strength),
-        first_strong,
+        beta_g,
+        omega_g,
+        structural_damping_g: g,
+        undamped_beta_cr,
+        humps,
+        warnings,
         coalescences: found,
+        critical_interval: critical,
         divergence,
         damped,
-        frequencies: red.modes.omega2[..n]
-            .iter()
-            .map(|w| w.max(0.0).sqrt())
-            .collect(),
+        frequencies: omega2.iter().map(|w| w.max(0.0).sqrt()).collect(),
         loci,
         mode,
         info: FlutterInfo {
@@ -398,14 +463,19 @@ pub(super) fn finish(
     })
 }
 
-/// Eigenvector of the coalesced pair just past onset, expanded to the FE DOFs.
-fn flutter_mode(red: &Reduced, ka: &Mat<f64>, n: usize, c: &Coalescence) -> Result<FlutterMode> {
-    let beta = c.beta_onset * (1.0 + 1e-4);
+/// Eigenvector of Ω² + β K̄a for its complex eigenvalue nearest `target`, expanded to the
+/// FE DOFs.
+fn flutter_mode(
+    red: &Reduced,
+    ka: &Mat<f64>,
+    n: usize,
+    beta: f64,
+    target: c64,
+) -> Result<FlutterMode> {
     let a = Mat::from_fn(n, n, |i, j| {
         beta * ka[(i, j)] + if i == j { red.modes.omega2[i] } else { 0.0 }
     });
     let e = a.eigen().map_err(|e| Error::linalg("flutter mode", e))?;
-    let target = c64::new(c.omega * c.omega, 0.0);
     let k = (0..n)
         .filter(|&k| e.S()[k].im > 0.0)
         .min_by(|&x, &y| {

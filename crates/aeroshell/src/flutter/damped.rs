@@ -12,10 +12,11 @@ use crate::eigen::nonsymmetric::nonsymmetric_eigenvalues;
 use crate::error::{Error, Result};
 use faer::{Mat, MatRef, c64};
 
-/// Largest real part of the companion-form roots at β, over the roots that live in
+/// Largest `key` (Re s, or the required damping 2 Re s / |Im s|) of the companion-form
+/// roots at β, over the roots that live in
 /// the trusted part of the basis (at least half of the displacement part of the
 /// eigenvector on the first `trusted` modes; the top of a truncated basis gives
-/// artefacts), and |Im s| of that root.
+/// artefacts): Re s and |Im s| of that root.
 ///
 /// The roots come from the eigenvalues-only QR of [`crate::eigen::nonsymmetric`]; an
 /// eigenvector is computed only for the candidates, in decreasing Re s, by inverse
@@ -29,6 +30,7 @@ fn growth(
     flow: &Flow,
     beta: f64,
     trusted: usize,
+    key: impl Fn(c64) -> f64,
 ) -> Result<(f64, f64)> {
     let n = omega2.len();
     let mu = flow.damping.map_or(0.0, |d| d.mu(beta));
@@ -47,9 +49,9 @@ fn growth(
         }
     });
     let mut roots = nonsymmetric_eigenvalues(a.as_ref())?;
-    // One root of each conjugate pair (the growth test uses |Im s|), largest Re first.
+    // One root of each conjugate pair (the growth test uses |Im s|), largest key first.
     roots.retain(|s| s.im >= 0.0);
-    roots.sort_by(|x, y| y.re.total_cmp(&x.re));
+    roots.sort_by(|x, y| key(*y).total_cmp(&key(*x)));
     for s in roots {
         let u = inverse_iteration(a.as_ref(), s)?;
         let total: f64 = (0..n).map(|i| u[i].norm_sqr()).sum();
@@ -91,8 +93,10 @@ fn inverse_iteration(a: MatRef<'_, f64>, s: c64) -> Result<Vec<c64>> {
     Ok((0..n).map(|i| x[(i, 0)]).collect())
 }
 
-/// First β in (0, beta_max] at which the damped system is unstable. The undamped
-/// coalescence intervals guide the probes; bisection refines to `tol`.
+/// First β in (0, beta_max] at which the damped system is unstable (`beta`), and the
+/// first at which a root's required damping 2 Re s / |Im s| reaches `g` (`beta_g`; the
+/// same when `g` = 0). The undamped coalescence intervals guide the probes; bisection
+/// refines to `tol`.
 pub fn damped_boundary(
     omega2: &[f64],
     ka: MatRef<'_, f64>,
@@ -102,6 +106,7 @@ pub fn damped_boundary(
     beta_max: f64,
     tol: f64,
     trusted: usize,
+    g: f64,
 ) -> Result<DampedBoundary> {
     // A root s = σ + iω grows when σ > 0 beyond round-off: σ above 10⁻¹⁰ of the
     // basis's largest natural frequency. Roots without any damping (in-plane modes
@@ -114,10 +119,6 @@ pub fn damped_boundary(
     // back to the undamped β as ζ → 0 against Routh–Hurwitz
     // (tests/flutter.rs, `*_routh_hurwitz*`, `ss_plate_small_modal_damping*`).
     let wmax = omega2.iter().copied().fold(0.0, f64::max).max(0.0).sqrt();
-    let unstable = |b: f64| -> Result<bool> {
-        let (re, _) = growth(omega2, ka, c0, flow, b, trusted)?;
-        Ok(re > 1e-10 * wmax)
-    };
     let mut probes: Vec<f64> = (1..=256).map(|k| beta_max * k as f64 / 256.0).collect();
     for c in undamped {
         let end = c.beta_end.unwrap_or(beta_max);
@@ -127,35 +128,58 @@ pub fn damped_boundary(
     }
     probes.retain(|&b| b > 0.0 && b <= beta_max);
     probes.sort_by(f64::total_cmp);
+    let unstable = |b: f64| -> Result<(bool, f64)> {
+        let (re, im) = growth(omega2, ka, c0, flow, b, trusted, |s| s.re)?;
+        Ok((re > 1e-10 * wmax, im))
+    };
+    let needs_g = |b: f64| -> Result<(bool, f64)> {
+        let ratio = |s: c64| match s.im.abs() > 0.0 {
+            true => 2.0 * s.re / s.im.abs(),
+            false => f64::NEG_INFINITY,
+        };
+        let (re, im) = growth(omega2, ka, c0, flow, b, trusted, ratio)?;
+        Ok((im > 0.0 && re > 1e-10 * wmax && 2.0 * re / im >= g, im))
+    };
+    let eq16 = eq16_boundary(omega2, ka, c0, flow, &probes, tol)?;
+    let (beta, omega) = first_where(&probes, tol, unstable)?.unzip();
+    let (beta_g, omega_g) = match g > 0.0 {
+        true => first_where(&probes, tol, needs_g)?.unzip(),
+        false => (beta, omega),
+    };
+    Ok(DampedBoundary {
+        beta,
+        omega,
+        mu: beta.and_then(|b| flow.damping.map(|d| d.mu(b))),
+        beta_eq16: eq16,
+        beta_g,
+        omega_g,
+    })
+}
+
+/// The first β of `probes` where `holds(β)` (true, |Im s|), refined by bisection from
+/// the probe before it to `tol`; with |Im s| there.
+fn first_where(
+    probes: &[f64],
+    tol: f64,
+    holds: impl Fn(f64) -> Result<(bool, f64)>,
+) -> Result<Option<(f64, f64)>> {
     let mut lo = 0.0;
     let mut hit = None;
-    for &b in &probes {
-        if unstable(b)? {
+    for &b in probes {
+        if holds(b)?.0 {
             hit = Some(b);
             break;
         }
         lo = b;
     }
-    let eq16 = eq16_boundary(omega2, ka, c0, flow, &probes, tol)?;
     let Some(mut hi) = hit else {
-        return Ok(DampedBoundary {
-            beta: None,
-            omega: None,
-            mu: None,
-            beta_eq16: eq16,
-        });
+        return Ok(None);
     };
     while hi - lo > tol * hi {
         let mid = 0.5 * (lo + hi);
-        if unstable(mid)? { hi = mid } else { lo = mid }
+        if holds(mid)?.0 { hi = mid } else { lo = mid }
     }
-    let (_, om) = growth(omega2, ka, c0, flow, hi, trusted)?;
-    Ok(DampedBoundary {
-        beta: Some(hi),
-        omega: Some(om),
-        mu: flow.damping.map(|d| d.mu(hi)),
-        beta_eq16: eq16,
-    })
+    Ok(Some((hi, holds(hi)?.1)))
 }
 
 /// Seed eq. 16: first β where some complex ω² has Im² / Re ≥ (μ c)², c = mean
@@ -224,7 +248,16 @@ mod tests {
             ..Default::default()
         };
         for (beta, trusted) in [(0.5, 7), (3.0, 7), (6.0, 5), (12.0, 4)] {
-            let (re, im) = growth(&omega2, ka.as_ref(), c0.as_ref(), &flow, beta, trusted).unwrap();
+            let (re, im) = growth(
+                &omega2,
+                ka.as_ref(),
+                c0.as_ref(),
+                &flow,
+                beta,
+                trusted,
+                |s| s.re,
+            )
+            .unwrap();
             let mu = 0.05;
             let a = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
                 (true, true) => 0.0,

@@ -45,6 +45,11 @@ pub struct Flow {
 }
 
 impl Flow {
+    /// Whether the flow damps the modes (aerodynamic μ or a modal ratio ζ > 0).
+    pub fn is_damped(&self) -> bool {
+        self.damping.is_some() || self.damping_ratio > 0.0
+    }
+
     /// Checks the flow parameters.
     pub fn validate(&self) -> Result<()> {
         let psi = crate::error::finite("aero.flow_angle_deg", self.flow_angle_deg)?;

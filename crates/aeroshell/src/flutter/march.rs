@@ -15,11 +15,17 @@
 //! come block by block where K̄a decouples ([`super::blocks`]), and branches are matched
 //! within their block.
 //!
-//! The march is resumable ([`March::run`]): the mode-count loop stops it at the first
-//! onset, and the basis it settles on carries on from there to the final stop without
-//! marching again from β = 0.
+//! Along the way it tracks the required damping g = |Im λ| / Re λ of every open interval
+//! (formulation.md, "Required damping"): the boundary β_g is the first β where one
+//! reaches the search's `g`, bracketed like the changes of state; each interval keeps
+//! its peak g.
+//!
+//! The march is resumable ([`March::run`]): the mode-count loop stops it at β_g, and
+//! the basis it settles on carries on from there to the final stop without marching
+//! again from β = 0.
 
 use super::blocks::BlockSolver;
+use super::required_damping::{required_g, required_g_rate};
 use super::result::{Coalescence, Divergence, Loci};
 use super::tracking::match_branches;
 use crate::eigen::nonsymmetric::{NonsymmetricWork, eigenvalues_into};
@@ -40,22 +46,20 @@ pub struct CoalescenceSearch {
     /// Branches at or above this index (the top of a truncated basis) are not trusted:
     /// their coalescences are truncation artefacts and are neither reported nor refined.
     pub trusted: usize,
+    /// Structural damping g ≥ 0: β_g is the first β where an interval's required damping
+    /// reaches it (0: the first onset of any interval).
+    pub g: f64,
 }
 
 /// When a search may end before its limit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Stop {
-    /// At the first onset of a coalescence at least `min_strength` strong (enough for
-    /// the mode-count loop; weaker ones on the way are recorded).
-    FirstOnset {
-        /// Strength below which a coalescence is negligible.
-        min_strength: f64,
-    },
-    /// At `extend` × the onset of the first coalescence at least `threshold` strong.
-    FirstStrong {
-        /// Strength that counts as strong.
-        threshold: f64,
-        /// Factor on its onset β.
+    /// At β_g, where the required damping of an open interval first reaches the search's
+    /// `g` (enough for the mode-count loop; the intervals on the way are recorded).
+    AtG,
+    /// At `extend` × β_g.
+    PastG {
+        /// Factor on β_g (≥ 1).
         extend: f64,
     },
     /// Only at the limit.
@@ -63,27 +67,26 @@ pub enum Stop {
 }
 
 impl Stop {
-    /// The β at which a search with coalescences `found` (in order of onset) may end.
-    fn limit(&self, found: &[Coalescence], beta_max: f64) -> f64 {
-        let at = match *self {
-            Stop::FirstOnset { min_strength } => {
-                first_at_least(found, min_strength).map(|c| c.beta_onset)
-            }
-            Stop::FirstStrong { threshold, extend } => {
-                first_at_least(found, threshold).map(|c| extend * c.beta_onset)
-            }
-            Stop::Limit => None,
+    /// The β at which a search whose boundary is `crossing` may end.
+    fn limit(&self, crossing: Option<&GCrossing>, beta_max: f64) -> f64 {
+        let at = match (*self, crossing) {
+            (Stop::AtG, Some(c)) => Some(c.beta),
+            (Stop::PastG { extend }, Some(c)) => Some(extend * c.beta),
+            _ => None,
         };
         at.map_or(beta_max, |b| b.min(beta_max))
     }
 }
 
-/// The first coalescence of `found` (in order of onset) at least `strength` strong.
-pub(super) fn first_at_least(found: &[Coalescence], strength: f64) -> Option<&Coalescence> {
-    // A pair meeting at ω² ≤ 0 (both branches through divergence) is never flutter.
-    found
-        .iter()
-        .find(|c| c.strength >= strength && c.omega > 0.0)
+/// Where the required damping of an interval first reaches the search's g: β_g.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GCrossing {
+    /// β_g.
+    pub beta: f64,
+    /// The interval (index into [`March::found`]) whose pair reaches g.
+    pub interval: usize,
+    /// Its eigenvalue λ = ω² there (Im λ > 0).
+    pub lam: c64,
 }
 
 /// Eigenvalues ω² of Ω² + β K̄a.
@@ -235,6 +238,10 @@ pub struct March {
     last_step: f64,
     /// Where the first onset is expected (see [`March::guide`]).
     guide: Option<f64>,
+    /// β_g, once found.
+    crossing: Option<GCrossing>,
+    /// (β, g, λ) samples of each open interval (index of `found`), for its peak.
+    trace: Vec<Vec<(f64, f64, c64)>>,
     /// The eigenvalue solves, block by block where K̄a decouples.
     solver: BlockSolver,
 }
@@ -263,6 +270,8 @@ impl March {
             solves: 0,
             last_step: 0.0,
             guide: None,
+            crossing: None,
+            trace: Vec::new(),
             solver: BlockSolver::new(ka),
         }
     }
@@ -277,6 +286,11 @@ impl March {
         &self.diverged
     }
 
+    /// β_g, once the march has passed it.
+    pub fn crossing(&self) -> Option<&GCrossing> {
+        self.crossing.as_ref()
+    }
+
     /// The β reached.
     pub fn beta(&self) -> f64 {
         self.beta
@@ -287,9 +301,12 @@ impl March {
         self.solves
     }
 
-    /// The coalescences and the loci.
-    pub fn finish(self) -> (Vec<Coalescence>, Loci) {
-        (self.found, self.loci)
+    /// The coalescences (the peaks of open intervals refined) and the loci.
+    pub fn finish(mut self) -> Result<(Vec<Coalescence>, Loci)> {
+        for k in self.open.clone() {
+            self.refine_peak(k)?;
+        }
+        Ok((self.found, self.loci))
     }
 
     /// The eigenvalues at `beta`, entry i continuing branch i from its prediction
@@ -334,7 +351,7 @@ impl March {
     }
 
     /// The block of the pair (a, b) when K̄a decouples and both lie in it: its events
-    /// are refined, and its strength measured, on that block alone.
+    /// and its g are refined on that block alone.
     fn pair_block(&self, (a, b): (usize, usize)) -> Option<usize> {
         let k = self.solver.block_of(a);
         (self.solver.blocks() > 1 && self.solver.block_of(b) == k).then_some(k)
@@ -404,13 +421,15 @@ impl March {
         // than 0.1 % of its β may be stepped over.
         let dmax = s.beta_max / 64.0;
         // A step grows at most threefold over the last one.
-        let mut limit = stop.limit(&self.found, s.beta_max);
+        let mut limit = stop.limit(self.crossing.as_ref(), s.beta_max);
         while self.beta < limit {
             let dmin = (1e-3 * self.beta).max(1e-6 * s.beta_max).min(dmax);
             let rule = if self.beta == 0.0 {
                 first_step(&self.omega2, self.ka.as_ref(), s.trusted)
             } else {
-                safe_step(&self.lam, &self.dlam, &self.state, s.trusted).min(3.0 * self.last_step)
+                safe_step(&self.lam, &self.dlam, &self.state, s.trusted)
+                    .min(3.0 * self.last_step)
+                    .min(self.g_step())
             };
             let mut step = rule.clamp(dmin, dmax).min(limit - self.beta);
             if let Some(g) = self.guide {
@@ -452,7 +471,9 @@ impl March {
             }
             let Some(mut r) = first else {
                 self.find_divergence(nb, &new)?;
+                self.check_g(nb, &new)?;
                 self.accept(nb, new);
+                limit = stop.limit(self.crossing.as_ref(), s.beta_max);
                 continue;
             };
             if r.partial {
@@ -460,30 +481,152 @@ impl March {
                 r.lam_hi = self.tracked(r.hi, &r.lam_hi)?;
             }
             let (a, b) = r.event.pair;
+            // The intervals open before the event, up to it.
+            self.check_g(r.hi, &r.lam_hi)?;
             if r.event.onset {
                 let omega = r.lam_hi[a].re.max(0.0).sqrt();
-                let mut c = Coalescence::opened((a, b), r.hi, omega);
-                let block = self.pair_block((a, b));
-                c.strength = strength(&c, |b| match block {
-                    Some(k) => self
-                        .solver
-                        .block_eigenvalues(k, &self.omega2, self.ka.as_ref(), b),
-                    None => self.solver.eigenvalues(&self.omega2, self.ka.as_ref(), b),
-                })?;
-                self.solves += 1;
+                let c = Coalescence::opened((a, b), r.hi, omega);
                 self.found.push(c);
-                self.open.push(self.found.len() - 1);
-                limit = stop.limit(&self.found, s.beta_max);
+                self.trace.push(vec![(r.hi, 0.0, r.lam_hi[a])]);
+                let k = self.found.len() - 1;
+                self.open.push(k);
+                // With g = 0 the boundary is the first onset of a pair meeting at ω² > 0.
+                if s.g <= 0.0 && omega > 0.0 && self.crossing.is_none() {
+                    self.crossing = Some(GCrossing {
+                        beta: r.hi,
+                        interval: k,
+                        lam: r.lam_hi[a],
+                    });
+                }
             } else if let Some(pos) = self
                 .open
                 .iter()
                 .position(|&k| self.found[k].modes0 == (a, b))
             {
-                self.found[self.open[pos]].beta_end = Some(r.hi);
-                self.open.remove(pos);
+                let k = self.open.remove(pos);
+                self.found[k].beta_end = Some(r.hi);
+                self.refine_peak(k)?;
             }
             self.find_divergence(r.hi, &r.lam_hi)?;
             self.accept(r.hi, r.lam_hi);
+            limit = stop.limit(self.crossing.as_ref(), s.beta_max);
+        }
+        Ok(())
+    }
+
+    /// The longest step over which no open interval's required damping can pass the
+    /// search's g unseen: twice the linear extrapolation's distance to it (g grows as
+    /// √(β − β_onset) past an onset, so the extrapolation undershoots and the crossing
+    /// falls inside the next step or the one after it). Unlimited once β_g is known.
+    fn g_step(&self) -> f64 {
+        let g = self.search.g;
+        if g <= 0.0 || self.crossing.is_some() {
+            return f64::INFINITY;
+        }
+        let mut step = f64::INFINITY;
+        for &k in &self.open {
+            let i = self.found[k].modes0.0;
+            let (lam, dlam) = (self.lam[i], self.dlam[i]);
+            let now = required_g(lam);
+            if lam.re <= 0.0 || now >= g {
+                continue;
+            }
+            let rate = required_g_rate(lam, dlam);
+            if rate > 0.0 {
+                step = step.min(2.0 * (g - now) / rate);
+            }
+        }
+        step
+    }
+
+    /// The step to `beta` (tracked eigenvalues `new`): samples every open interval's
+    /// required damping there, and brackets β_g when one passes the search's g inside the
+    /// step (the earliest, refined to the refine tolerance on g − g_s, on the pair's block).
+    fn check_g(&mut self, beta: f64, new: &[c64]) -> Result<()> {
+        let g = self.search.g;
+        let mut first: Option<GCrossing> = None;
+        for k in self.open.clone() {
+            let (a, b) = self.found[k].modes0;
+            let now = required_g(new[a]);
+            self.trace[k].push((beta, now, new[a]));
+            let c = &mut self.found[k];
+            if now > c.peak_g {
+                c.peak_g = now;
+                c.beta_peak = beta;
+            }
+            let meets = g > 0.0 && self.crossing.is_none() && c.omega > 0.0 && now >= g;
+            if !meets {
+                continue;
+            }
+            let block = self.pair_block((a, b));
+            let side = |m: &[c64]| {
+                let x = required_g(m[a]) - g;
+                (x >= 0.0, x.abs())
+            };
+            let lo = (self.beta, self.lam.clone(), side(&self.lam).1);
+            let hi = (beta, new.to_vec(), -side(new).1);
+            let probe = self.guide.filter(|&p| p > self.beta && p < beta);
+            let (x, lam_x) = self.bracket(block, lo, hi, probe, side)?;
+            if first.as_ref().is_none_or(|f| x < f.beta) {
+                first = Some(GCrossing {
+                    beta: x,
+                    interval: k,
+                    lam: c64::new(lam_x[a].re, lam_x[a].im.abs()),
+                });
+            }
+        }
+        if first.is_some() {
+            self.crossing = first;
+        }
+        Ok(())
+    }
+
+    /// Refines the peak g of interval `k` from its samples: the vertex of the parabola
+    /// through the largest sample and its neighbours, solved on the pair's block (kept
+    /// when higher). The samples are dropped.
+    fn refine_peak(&mut self, k: usize) -> Result<()> {
+        let samples = std::mem::take(&mut self.trace[k]);
+        let Some(j) = (0..samples.len()).max_by(|&x, &y| samples[x].1.total_cmp(&samples[y].1))
+        else {
+            return Ok(());
+        };
+        if j == 0 || j + 1 >= samples.len() {
+            return Ok(());
+        }
+        let ((x0, y0, _), (x1, y1, l1), (x2, y2, _)) = (samples[j - 1], samples[j], samples[j + 1]);
+        let den = (x1 - x0) * (y1 - y2) - (x1 - x2) * (y1 - y0);
+        if !(den.abs() > 0.0 && y1.is_finite()) {
+            return Ok(());
+        }
+        let x = x1 - 0.5 * ((x1 - x0).powi(2) * (y1 - y2) - (x1 - x2).powi(2) * (y1 - y0)) / den;
+        if !(x > x0 && x < x2) {
+            return Ok(());
+        }
+        let (a, b) = self.found[k].modes0;
+        let lam = match self.pair_block((a, b)) {
+            Some(blk) => {
+                Some(
+                    self.solver
+                        .block_eigenvalues(blk, &self.omega2, self.ka.as_ref(), x)?,
+                )
+            }
+            None => Some(self.solver.eigenvalues(&self.omega2, self.ka.as_ref(), x)?),
+        };
+        self.solves += 1;
+        // The pair's eigenvalue at the vertex: the complex one nearest to the sample's.
+        let target = c64::new(l1.re, l1.im.abs());
+        let best = lam
+            .into_iter()
+            .flatten()
+            .filter(|z| z.im > 0.0)
+            .min_by(|p, q| (*p - target).norm().total_cmp(&(*q - target).norm()))
+            .map(required_g);
+        if let Some(gv) = best
+            && gv > self.found[k].peak_g
+            && gv <= 2.0 * y1
+        {
+            self.found[k].peak_g = gv;
+            self.found[k].beta_peak = x;
         }
         Ok(())
     }
@@ -653,7 +796,7 @@ pub fn coalescences(
 ) -> Result<(Vec<Coalescence>, Loci)> {
     let mut m = March::new(omega2, ka, s);
     m.run(s.stop)?;
-    Ok(m.finish())
+    m.finish()
 }
 
 /// Groups branches that changed state together into conjugate pairs (ascending).
@@ -677,28 +820,6 @@ fn pairs(idx: &[usize], lam: &[c64]) -> Vec<(usize, usize)> {
     out
 }
 
-/// Growth rate over frequency, |Im √λ| / Re √λ, just past onset (1 % in β), with
-/// `eig(β)` the eigenvalues of Ω² + β K̄a.
-///
-/// A pair that meets at ω² ≤ 0 (two branches already through static divergence) is
-/// not flutter: strength 0.
-fn strength(c: &Coalescence, mut eig: impl FnMut(f64) -> Result<Vec<c64>>) -> Result<f64> {
-    if c.omega <= 0.0 {
-        return Ok(0.0);
-    }
-    let b = c.beta_onset * 1.01;
-    let target = c64::new(c.omega * c.omega, 0.0);
-    let lam = eig(b)?;
-    let z = lam
-        .iter()
-        .filter(|z| z.im.abs() > 0.0)
-        .min_by(|x, y| (*x - target).norm().total_cmp(&(*y - target).norm()))
-        .copied()
-        .unwrap_or(target);
-    let r = z.sqrt();
-    Ok(if r.re > 0.0 { r.im.abs() / r.re } else { 0.0 })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -718,6 +839,7 @@ mod tests {
             record_loci: false,
             stop: Stop::Limit,
             trusted: 2,
+            g: 0.0,
         };
         (ka, s)
     }
@@ -727,7 +849,7 @@ mod tests {
     fn two_mode_coalescence_is_refined_to_tolerance() {
         let (ka, s) = antisymmetric_pair();
         let mut m = March::new(&[1.0, 4.0], ka.as_ref(), &s);
-        m.run(Stop::FirstOnset { min_strength: 0.0 }).unwrap();
+        m.run(Stop::AtG).unwrap();
         let found = m.found().to_vec();
         assert_eq!(found.len(), 1);
         let c = &found[0];
@@ -745,6 +867,79 @@ mod tests {
         assert_eq!(m.beta(), 10.0);
     }
 
+    /// β_g of [`antisymmetric_pair`]: past β* = 1.5, λ = 2.5 ± i √(β² − 2.25), so g =
+    /// √(β² − 2.25) / 2.5 and β_g = √(2.25 + (2.5 g)²), refined to the tolerance; the
+    /// onset is unchanged, and g = 0 gives β_g at the onset.
+    #[test]
+    fn beta_g_of_two_modes_is_the_closed_form() {
+        let (ka, s) = antisymmetric_pair();
+        for g in [0.0, 0.01, 0.05, 0.3] {
+            let mut m = March::new(&[1.0, 4.0], ka.as_ref(), &CoalescenceSearch { g, ..s });
+            m.run(Stop::AtG).unwrap();
+            let x = *m.crossing().expect("beta_g");
+            let want = (2.25 + (2.5 * g) * (2.5 * g)).sqrt();
+            assert!((x.beta - want).abs() <= 3e-9 * want, "g {g}: {} vs {want}", x.beta);
+            if g > 0.0 {
+                assert!((required_g(x.lam) - g).abs() <= 1e-6 * g, "{:?}", x.lam);
+            }
+            assert!((m.found()[x.interval].beta_onset - 1.5).abs() <= 3e-9);
+            assert!(m.beta() >= x.beta);
+        }
+    }
+
+    /// A hump below g is passed with its peak: [[1, β], [−β, 4 − β/1.2]]… the interval of
+    /// [`interval_end_is_refined`] (complex on (0.5, 1.5), Re λ = 2.5 − 2β, λ = Re ± i
+    /// √(−d)/2 with d = 9 − 24β + 12β²) has g(β) = √(−d) / (2 (2.5 − 2β)); its peak on the
+    /// interval is refined within 1e-3 of a dense scan, and a g above the peak passes it
+    /// while one below it stops on it.
+    #[test]
+    fn hump_peak_is_measured_and_passed_below_g() {
+        let ka = Mat::from_fn(2, 2, |i, j| match (i, j) {
+            (0, 1) => 1.0,
+            (1, 0) => -1.0,
+            (1, 1) => -4.0,
+            _ => 0.0,
+        });
+        let g_of = |b: f64| {
+            let d = 9.0 - 24.0 * b + 12.0 * b * b;
+            let re = 2.5 - 2.0 * b;
+            if d < 0.0 && re > 0.0 { (-d).sqrt() / (2.0 * re) } else { 0.0 }
+        };
+        // Re λ reaches 0 at β = 1.25, inside the interval: restrict the search below it.
+        let peak_scan = (0..=20000)
+            .map(|k| 0.5 + 0.6 * k as f64 / 20000.0)
+            .map(g_of)
+            .fold(0.0, f64::max);
+        let s = CoalescenceSearch {
+            beta_max: 0.9,
+            refine_tolerance: 1e-9,
+            record_loci: false,
+            stop: Stop::Limit,
+            trusted: 2,
+            g: 10.0,
+        };
+        let mut m = March::new(&[1.0, 4.0], ka.as_ref(), &s);
+        m.run(Stop::AtG).unwrap();
+        assert!(m.crossing().is_none());
+        let (found, _) = m.finish().unwrap();
+        assert_eq!(found.len(), 1);
+        let want = (0..=20000)
+            .map(|k| 0.5 + 0.4 * k as f64 / 20000.0)
+            .map(g_of)
+            .fold(0.0, f64::max);
+        assert!(peak_scan >= want);
+        assert!(
+            (found[0].peak_g - want).abs() <= 1e-3 * want,
+            "{} vs {want}",
+            found[0].peak_g
+        );
+        let low = want / 2.0;
+        let mut m = March::new(&[1.0, 4.0], ka.as_ref(), &CoalescenceSearch { g: low, ..s });
+        m.run(Stop::AtG).unwrap();
+        let x = m.crossing().expect("a g below the peak is reached");
+        assert!((g_of(x.beta) - low).abs() <= 1e-6, "{x:?}");
+    }
+
     /// A guide near the onset changes neither the onset (to the refine tolerance) nor
     /// the steps, and saves refinement solves.
     #[test]
@@ -755,7 +950,7 @@ mod tests {
             if let Some(g) = guide {
                 m.guide(g);
             }
-            m.run(Stop::FirstOnset { min_strength: 0.0 }).unwrap();
+            m.run(Stop::AtG).unwrap();
             (m.found()[0].beta_onset, m.solves())
         };
         let (plain, n_plain) = run(None);
@@ -784,6 +979,7 @@ mod tests {
             record_loci: true,
             stop: Stop::Limit,
             trusted: 2,
+            g: 0.0,
         };
         let (found, loci) = coalescences(&[1.0, 4.0], ka.as_ref(), &s).unwrap();
         assert_eq!(found.len(), 1, "{found:?}");
@@ -805,6 +1001,7 @@ mod tests {
             record_loci: false,
             stop: Stop::Limit,
             trusted: 2,
+            g: 0.0,
         };
         let coupled = Mat::from_fn(2, 2, |i, j| match (i, j) {
             (0, 0) => -1.0,

@@ -14,6 +14,7 @@ mod full_order;
 mod march;
 mod modal;
 mod options;
+mod required_damping;
 mod result;
 mod shells;
 mod tracking;
@@ -21,9 +22,10 @@ mod tracking;
 pub use bases::FlutterBases;
 pub use damped::damped_boundary;
 pub use flow::{AeroDamping, Flow};
-pub use march::{CoalescenceSearch, March, Stop, coalescences};
+pub use march::{CoalescenceSearch, GCrossing, March, Stop, coalescences};
 pub use modal::{KeptModes, ModalBasis, Reduced};
-pub use options::FlutterOptions;
+pub use options::{DEFAULT_STRUCTURAL_DAMPING_G, FlutterOptions};
+pub use required_damping::required_g;
 pub use result::{
     Coalescence, DampedBoundary, Divergence, FlutterInfo, FlutterMode, FlutterResult, Loci,
     ModeCountStep,

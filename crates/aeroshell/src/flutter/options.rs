@@ -1,7 +1,12 @@
 //! Knobs of the flutter search.
 
+use super::Flow;
 use crate::eigen::EigenOptions;
 use crate::error::{Error, Result};
+
+/// The structural damping g of an undamped flow when none is given: a lightly damped
+/// composite skin (flutter clearance asks margins of 0.02–0.03).
+pub const DEFAULT_STRUCTURAL_DAMPING_G: f64 = 0.01;
 
 /// Knobs of the flutter search.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -28,34 +33,22 @@ pub struct FlutterOptions {
     pub mode_tolerance: f64,
     /// Search limit on β; `None` derives one from the modal spectrum.
     pub beta_max: Option<f64>,
-    /// Search on to this factor × the first strong coalescence's β, then stop
-    /// (`None`: search to the limit and report every interval below it). The default
-    /// 1 stops at the first strong onset: β_cr, its strength and the first strong
-    /// coalescence are then known, and a further march (as long as the one to β_cr)
-    /// only adds intervals beyond the flutter boundary; coalescence diagrams ask for
+    /// Search on to this factor × β_g, then stop (`None`: search to the limit and report
+    /// every interval below it). The default 1 stops at β_g; coalescence diagrams ask for
     /// more (the sweep draws them to 1.5).
-    pub extend_past_strong: Option<f64>,
+    pub extend_past_boundary: Option<f64>,
     /// Relative precision of the refined boundaries.
     pub refine_tolerance: f64,
     /// Fraction of a basis of N modes whose coalescences are trusted: a coalescence
     /// involving one of the top (1 − f)·N modes is a truncation artefact (it moves or
     /// vanishes when modes are added) and is not reported.
     pub trusted_fraction: f64,
-    /// Strength (growth rate / frequency just past onset) that marks a strong coalescence.
-    pub strong_threshold: f64,
-    /// Strength below which a coalescence is negligible: reported in
-    /// [`FlutterResult::coalescences`] but neither β_cr nor tracked by the mode-count
-    /// loop. Default 10⁻⁴ (a growth rate of 0.01 % of the frequency, removed by any
-    /// structural damping). Such coalescences are near-crossings of two nearly uncoupled
-    /// modes; where they open depends on accidental near-degeneracies of the mesh and
-    /// basis, so it has no converged value (as modes are added, ever closer pairs cross
-    /// at ever lower β). Measured: a clamped 10 × 20 aluminium plate has one between
-    /// modes 22 and 23 at β = 422, 290, 172 and 65 on 8², 12 × 24, 16 × 32 and 24²
-    /// meshes, strengths 1e-5 to 6e-5, while its first significant coalescence (modes
-    /// 5–6, strength 5e-3) stays at 576.4–576.7. The weakest significant ones seen are
-    /// about 10⁻³ (a cylinder's modes 1–2 at n = 30, strength 9e-4). 0 restores the
-    /// first coalescence of any strength.
-    pub min_strength: f64,
+    /// The structural damping g the structure has (hysteretic, on the whole operator):
+    /// a branch flutters where its required damping reaches it (formulation.md,
+    /// "Required damping"). `None`: [`DEFAULT_STRUCTURAL_DAMPING_G`] for an undamped
+    /// flow, 0 when the flow has damping (μ or ζ), whose boundary is then the damped
+    /// system's. 0 gives the first coalescence of any strength.
+    pub structural_damping_g: Option<f64>,
     /// Also verify β_cr on the full-order system without modal truncation (small meshes).
     pub full_order_check: bool,
     /// Eigen-solver knobs for the natural modes.
@@ -71,11 +64,10 @@ impl Default for FlutterOptions {
             extended_max_modes: 480,
             mode_tolerance: 1e-3,
             beta_max: None,
-            extend_past_strong: Some(1.0),
+            extend_past_boundary: Some(1.0),
             refine_tolerance: 1e-6,
             trusted_fraction: 2.0 / 3.0,
-            strong_threshold: 0.01,
-            min_strength: 1e-4,
+            structural_damping_g: None,
             full_order_check: false,
             eigen: EigenOptions::default(),
         }
@@ -83,6 +75,16 @@ impl Default for FlutterOptions {
 }
 
 impl FlutterOptions {
+    /// The structural damping g used in `flow`: as given, else
+    /// [`DEFAULT_STRUCTURAL_DAMPING_G`] without damping in the flow and 0 with it.
+    pub fn damping_g(&self, flow: &Flow) -> f64 {
+        self.structural_damping_g.unwrap_or(if flow.is_damped() {
+            0.0
+        } else {
+            DEFAULT_STRUCTURAL_DAMPING_G
+        })
+    }
+
     /// Checks the knobs: finite, in range, `min_modes <= max_modes`.
     pub fn validate(&self) -> Result<()> {
         use crate::error::positive;
@@ -103,7 +105,7 @@ impl FlutterOptions {
         if let Some(b) = self.beta_max {
             positive("aero.beta_max", b)?;
         }
-        check_extension(self.extend_past_strong)?;
+        check_extension(self.extend_past_boundary)?;
         let r = self.refine_tolerance;
         if !(r.is_finite() && r > 0.0 && r < 0.1) {
             return Err(Error::invalid("flutter.refine_tolerance", r, "in (0, 0.1)"));
@@ -112,27 +114,20 @@ impl FlutterOptions {
         if !(f.is_finite() && f > 0.0 && f <= 1.0) {
             return Err(Error::invalid("flutter.trusted_fraction", f, "in (0, 1]"));
         }
-        let t = self.strong_threshold;
-        if !(t.is_finite() && t >= 0.0) {
-            return Err(Error::invalid("flutter.strong_threshold", t, ">= 0"));
-        }
-        let m = self.min_strength;
-        if !(m.is_finite() && m >= 0.0 && m <= t) {
-            return Err(Error::invalid(
-                "flutter.min_strength",
-                m,
-                format!("in [0, flutter.strong_threshold = {t}]"),
-            ));
+        if let Some(g) = self.structural_damping_g
+            && !(g.is_finite() && g >= 0.0)
+        {
+            return Err(Error::invalid("flutter.structural_damping_g", g, ">= 0"));
         }
         Ok(())
     }
 }
 
-/// `flutter.extend_past_strong`, when given, is finite and ≥ 1.
-pub(super) fn check_extension(extend_past_strong: Option<f64>) -> Result<()> {
-    match extend_past_strong {
+/// `flutter.extend_past_boundary`, when given, is finite and ≥ 1.
+pub(super) fn check_extension(extend_past_boundary: Option<f64>) -> Result<()> {
+    match extend_past_boundary {
         Some(x) if !(x.is_finite() && x >= 1.0) => {
-            Err(Error::invalid("flutter.extend_past_strong", x, ">= 1"))
+            Err(Error::invalid("flutter.extend_past_boundary", x, ">= 1"))
         }
         _ => Ok(()),
     }

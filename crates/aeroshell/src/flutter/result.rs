@@ -19,8 +19,11 @@ pub struct Coalescence {
     pub beta_end: Option<f64>,
     /// Frequency (rad/s) at onset.
     pub omega: f64,
-    /// Growth rate over frequency just past onset: small for weak "hump" coalescences.
-    pub strength: f64,
+    /// Largest required damping g = |Im λ| / Re λ of the pair over the interval (up to
+    /// the β searched when it does not close): a hump's peak.
+    pub peak_g: f64,
+    /// β of that peak.
+    pub beta_peak: f64,
 }
 
 impl Coalescence {
@@ -31,7 +34,8 @@ impl Coalescence {
             beta_onset: beta,
             beta_end: None,
             omega,
-            strength: 0.0,
+            peak_g: 0.0,
+            beta_peak: beta,
         }
     }
 }
@@ -49,8 +53,9 @@ pub struct Divergence {
     pub beta: f64,
 }
 
-/// Eigenvalue loci for coalescence plots: at each β of the march, each branch's
-/// frequency Re √λ and growth rate Im √λ (branch i starts at natural mode i + 1).
+/// Eigenvalue loci for coalescence and V-g plots: at each β of the march, each branch's
+/// frequency Re √λ, growth rate |Im √λ| and required damping g = |Im λ| / Re λ (branch i
+/// starts at natural mode i + 1).
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
 pub struct Loci {
     /// β of each sample.
@@ -59,6 +64,9 @@ pub struct Loci {
     pub frequency: Vec<Vec<f64>>,
     /// growth[branch][sample], 1/s (positive: growing).
     pub growth: Vec<Vec<f64>>,
+    /// damping[branch][sample]: the required damping g (0 on a real branch; infinite
+    /// for a complex λ with Re λ ≤ 0).
+    pub damping: Vec<Vec<f64>>,
 }
 
 impl Loci {
@@ -66,12 +74,14 @@ impl Loci {
         if self.frequency.is_empty() {
             self.frequency = vec![Vec::new(); lam.len()];
             self.growth = vec![Vec::new(); lam.len()];
+            self.damping = vec![Vec::new(); lam.len()];
         }
         self.beta.push(beta);
         for (i, z) in lam.iter().enumerate() {
             let r = z.sqrt();
             self.frequency[i].push(r.re);
             self.growth[i].push(r.im.abs());
+            self.damping[i].push(super::required_damping::required_g(*z));
         }
     }
 }
@@ -90,7 +100,9 @@ pub struct FlutterMode {
 pub struct ModeCountStep {
     /// Modes kept.
     pub modes: usize,
-    /// First coalescence found with them.
+    /// β_g found with them (the loop converges on it).
+    pub beta_g: Option<f64>,
+    /// The onset of β_g's interval.
     pub beta_cr: Option<f64>,
 }
 
@@ -103,13 +115,12 @@ pub struct FlutterInfo {
     pub converged: bool,
     /// The mode count was fixed (`modes` given): no convergence loop ran.
     pub fixed_count: bool,
-    /// β_cr against mode count.
+    /// β_g (and β_cr) against mode count.
     pub history: Vec<ModeCountStep>,
     /// Search limit used.
     pub beta_max: f64,
     /// β the undamped search reached: every coalescence interval opening below it is in
-    /// [`FlutterResult::coalescences`] (the first strong onset × `extend_past_strong`,
-    /// or `beta_max`).
+    /// [`FlutterResult::coalescences`] (β_g × `extend_past_boundary`, or `beta_max`).
     pub beta_searched: f64,
     /// Zero-frequency in-plane modes left out of the basis (0-based).
     pub dropped_modes: Vec<usize>,
@@ -142,24 +153,51 @@ pub struct DampedBoundary {
     pub mu: Option<f64>,
     /// The seed's eq. 16 estimate of the same boundary.
     pub beta_eq16: Option<f64>,
+    /// First β at which a root's required damping g = 2 Re s / |Im s| reaches the
+    /// structural damping g (= `beta` when it is 0).
+    pub beta_g: Option<f64>,
+    /// |Im s| of that root.
+    pub omega_g: Option<f64>,
 }
 
 /// The flutter boundary and everything around it.
+///
+/// The boundary follows the required-damping criterion (formulation.md, "Required
+/// damping"): with g = `structural_damping_g`, β_g is the least β at which a trusted
+/// branch of Ω² + β K̄a needs damping g, |Im λ| / Re λ = g, and β_cr is the onset of
+/// that pair's coalescence interval. Humps (intervals whose peak g stays below g) come
+/// before it and do not count. With damping in the flow (μ, ζ) both are the damped
+/// system's: β_cr where a root's growth passes zero, β_g where its required damping
+/// 2 Re s / |Im s| reaches g.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct FlutterResult {
-    /// First coalescence β (the seed's β_cr) at least `min_strength` strong, none below
-    /// the search limit; weaker ones below it are in `coalescences`.
+    /// The flutter boundary β_cr (none below the search limit).
     pub beta_cr: Option<f64>,
     /// Frequency at β_cr, rad/s.
     pub omega_cr: Option<f64>,
-    /// The coalescing pair (1-based natural modes).
+    /// The coalescing pair (1-based natural modes) of the branch that reaches g.
     pub coalescing_modes: Option<(usize, usize)>,
-    /// Strength of the first coalescence.
-    pub strength: Option<f64>,
-    /// The first coalescence at least `strong_threshold` strong (may be the first).
-    pub first_strong: Option<Coalescence>,
+    /// β_g: the least β at which the required damping reaches `structural_damping_g`.
+    pub beta_g: Option<f64>,
+    /// Frequency at β_g, rad/s.
+    pub omega_g: Option<f64>,
+    /// The structural damping g the boundary was found at.
+    pub structural_damping_g: f64,
+    /// The undamped β_cr (onset of the undamped interval that reaches g; equal to
+    /// `beta_cr` without damping in the flow).
+    pub undamped_beta_cr: Option<f64>,
+    /// The coalescence intervals opening below β_g other than the critical one: humps
+    /// whose peak g stays below `structural_damping_g`.
+    pub humps: Vec<Coalescence>,
+    /// Where the headline needs care: a hump's peak within a factor 2 of
+    /// `structural_damping_g` (the boundary then depends on the chosen g), a pair complex
+    /// from β = 0⁺ (no onset: β_cr = β_g).
+    pub warnings: Vec<String>,
     /// Every coalescence interval opening below `info.beta_searched`.
     pub coalescences: Vec<Coalescence>,
+    /// Index in `coalescences` of the interval that reaches g.
+    #[serde(skip)]
+    pub critical_interval: Option<usize>,
     /// The first static divergence below `info.beta_searched` (a real ω² through zero),
     /// which may come before β_cr: the flutter search does not stop at it.
     pub divergence: Option<Divergence>,
@@ -169,19 +207,17 @@ pub struct FlutterResult {
     pub frequencies: Vec<f64>,
     /// Eigenvalue loci of the final basis.
     pub loci: Loci,
-    /// Flutter mode at β_cr.
+    /// Flutter mode at the undamped β_cr (just past onset), or at β_g for a pair complex
+    /// from β = 0⁺.
     pub mode: Option<FlutterMode>,
     /// Diagnostics.
     pub info: FlutterInfo,
 }
 
 impl FlutterResult {
-    /// The coalescence that gives β_cr (the first at least `min_strength` strong), out
-    /// of [`FlutterResult::coalescences`], where negligible ones may come before it.
+    /// The undamped coalescence interval whose pair reaches g, out of
+    /// [`FlutterResult::coalescences`].
     pub fn critical(&self) -> Option<&Coalescence> {
-        let beta = self.beta_cr?;
-        self.coalescences
-            .iter()
-            .find(|c| c.beta_onset == beta && Some(c.modes) == self.coalescing_modes)
+        self.critical_interval.map(|k| &self.coalescences[k])
     }
 }
