@@ -117,10 +117,10 @@ def test_case_files_run(path: Path) -> None:
     assert any(p["status"] == "ok" for p in result), [p["status"] for p in result]
 
 
-def test_weak_coalescence_is_checked_on_finer_meshes() -> None:
-    """A T300 [45/−45]s square plate: the weak 8 × 8 crossing (β* 44.7) gives way to the
-    strong modes 1–2 (β* ≈ 223.5) on 12 × 12 and 18 × 18, which agree within 0.5 % (the
-    Rust test `plate::weak_coalescences_are_checked_on_finer_meshes`); ``converge = false``
+def test_beta_g_is_confirmed_on_a_finer_mesh() -> None:
+    """A T300 [45/−45]s square plate: the 8 × 8 hump (modes 6–7 from β* 44.7) is passed,
+    and β_g of the strong modes 1–2 (β_cr* ≈ 223.5) is confirmed on 12 × 12 within 0.5 %
+    (the Rust test `plate::beta_g_is_confirmed_on_a_finer_mesh`); ``converge = false``
     keeps the default mesh, and so does ``Case.model()``."""
     d: dict[str, Any] = {
         "title": "T300 [45/-45]s square plate",
@@ -131,21 +131,23 @@ def test_weak_coalescence_is_checked_on_finer_meshes() -> None:
         "aero": {},
     }
     p = ae.run_case(ae.Case.from_dict(d))[0]
-    assert p["mesh_converged"] is True and (p["mesh_nx"], p["mesh_ny"]) == (18, 18)
-    assert [(h["nx"], h["ny"]) for h in p["mesh_history"]] == [(8, 8), (12, 12), (18, 18)]
+    assert p["mesh_converged"] is True and (p["mesh_nx"], p["mesh_ny"]) == (12, 12)
+    assert [(h["nx"], h["ny"]) for h in p["mesh_history"]] == [(8, 8), (12, 12)]
     assert p["beta_star_cr"] == pytest.approx(223.5, rel=2e-3)
     off = copy.deepcopy(d)
     off["mesh"] = {"converge": False}
     q = ae.run_case(ae.Case.from_dict(off))[0]
-    assert q["mesh_history"] is None and q["beta_star_cr"] == pytest.approx(44.69, rel=2e-3)
+    assert q["mesh_history"] is None and q["beta_star_cr"] == pytest.approx(223.5, rel=5e-3)
+    assert q["humps"][0]["modes"] == [6, 7] and q["humps"][0]["beta_star_onset"] == pytest.approx(44.69, rel=2e-3)
     r = ae.Case.from_dict(d).model().flutter()
     assert r.beta_star_cr == pytest.approx(q["beta_star_cr"], rel=1e-9)
+    assert r.beta_star_g == pytest.approx(q["beta_star_g"], rel=1e-9)
 
 
 def test_aliased_strip_is_checked_around_the_circumference() -> None:
     """A 60° [0/90/0] T300 cone at n = 2 on the default 2-element quarter strip: a
     14-wave mode leaks into a 2-wave one (``circumferential_purity`` 0.985) and the strong
-    β_cr is 3 % low; the case runner refines ny (4, 6, 10) until it settles, as the Rust
+    β_cr is 3 % low; the case runner refines ny (4, 6, 10) with nx until it settles, as the Rust
     test `cylinder::an_aliased_strip_mode_is_checked_around_the_circumference`. A model
     with ny = 6 has pure modes and that β_cr."""
     d: dict[str, Any] = {
@@ -158,7 +160,7 @@ def test_aliased_strip_is_checked_around_the_circumference() -> None:
         "shell": {"n": 2},
     }
     p = ae.run_case(ae.Case.from_dict(d))[0]
-    assert [(h["nx"], h["ny"]) for h in p["mesh_history"]] == [(20, 4), (20, 6), (20, 10)]
+    assert [(h["nx"], h["ny"]) for h in p["mesh_history"]] == [(20, 4), (30, 6), (45, 10)]
     assert p["mesh_converged"] is True and p["circumferential_purity"] > 0.9999
     coarse = ae.Case.from_dict(d).model().flutter()
     assert coarse.circumferential_purity is not None and coarse.circumferential_purity < 0.99999

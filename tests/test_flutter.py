@@ -36,20 +36,22 @@ def test_result_contents(ss_result: ae.FlutterResult, ss_plate: ae.Model) -> Non
     # converged: three counts agreed to the core's tolerance (1e-3), and the last count, of
     # at least twice their modes (at most 120), verified the agreement
     assert r.converged
-    last, a, b, c = (s.beta_cr for s in r.history[-1:-5:-1])
+    last, a, b, c = (s.beta_g for s in r.history[-1:-5:-1])
     assert last is not None and a is not None and b is not None and c is not None
     assert max(abs(a - b), abs(a - c)) <= 1e-3 * abs(a)
     assert abs(last - a) <= 1e-3 * abs(last)
     assert r.history[-1].modes >= min(2 * r.history[-2].modes, 120)
     assert r.coalescences and r.coalescences[0].beta_onset == r.beta_cr
     assert r.coalescences[0].modes == r.coalescing_modes
-    assert r.first_strong is not None
+    assert r.beta_g is not None and r.beta_g > r.beta_cr  # type: ignore[operator]
+    assert r.structural_damping_g == 0.01 and r.undamped_beta_cr == r.beta_cr
+    assert r.humps == () and r.warnings == ()
     assert r.damped is None
     assert r.modes_used == len(r.frequencies)
     assert np.all(np.diff(r.frequencies) >= -1e-9 * r.frequencies[-1])  # ascending; (2,1) and (1,2) are a pair
     branches, samples = r.loci.frequency.shape
     assert branches == r.modes_used and samples == len(r.loci.beta) > 2
-    assert r.loci.growth.shape == r.loci.frequency.shape
+    assert r.loci.growth.shape == r.loci.frequency.shape == r.loci.damping.shape
     assert r.mode is not None and r.mode.shape == (ss_plate.dofs,)
     assert np.abs(r.mode).max() == pytest.approx(1.0)
     assert r.history and r.history[-1].modes == r.modes_used
@@ -69,41 +71,48 @@ def test_fixed_modes_and_beta_max(ss_plate: ae.Model, ss_result: ae.FlutterResul
     r = ss_plate.flutter(modes=first.modes)
     assert r.modes_used == first.modes and r.converged and [s.modes for s in r.history] == [first.modes]
     assert r.beta_cr == pytest.approx(first.beta_cr, rel=1e-6)
+    assert r.beta_g == pytest.approx(first.beta_g, rel=1e-6)
     none = ss_plate.flutter(beta_max=0.5 * ss_result.beta_cr)  # type: ignore[operator]
     assert none.beta_cr is None and not none.has_flutter and none.mode is None
 
 
 def test_search_extension(ss_plate: ae.Model, ss_result: ae.FlutterResult) -> None:
-    """The default search ends at the first strong onset; ``extend_past_strong`` goes on."""
-    strong = ss_result.first_strong
-    assert strong is not None
-    assert ss_result.beta_searched == strong.beta_onset
+    """The default search ends at β_g; ``extend_past_boundary`` goes on."""
+    beta_g = ss_result.beta_g
+    assert beta_g is not None
+    assert ss_result.beta_searched >= beta_g
     assert all(c.beta_onset <= ss_result.beta_searched for c in ss_result.coalescences)
-    past = ss_plate.flutter(extend_past_strong=1.5)
-    assert past.beta_cr == ss_result.beta_cr and past.first_strong == strong
-    assert past.beta_searched == pytest.approx(min(1.5 * strong.beta_onset, past.beta_max), rel=1e-12)
+    past = ss_plate.flutter(extend_past_boundary=1.5)
+    assert past.beta_cr == ss_result.beta_cr and past.beta_g == beta_g
+    assert past.beta_searched == pytest.approx(min(1.5 * beta_g, past.beta_max), rel=1e-12)
     assert len(past.loci.beta) > len(ss_result.loci.beta)
-    assert past.coalescences[: len(ss_result.coalescences)] == ss_result.coalescences
-    with pytest.raises(ValueError, match="extend_past_strong"):
-        ss_plate.flutter(extend_past_strong=0.5)
+    with pytest.raises(ValueError, match="extend_past_boundary"):
+        ss_plate.flutter(extend_past_boundary=0.5)
 
 
-def test_min_strength(ss_plate: ae.Model, ss_result: ae.FlutterResult) -> None:
-    """β_cr is the first coalescence at least ``min_strength`` strong; weaker ones are listed."""
+def test_structural_damping_g(ss_plate: ae.Model, ss_result: ae.FlutterResult) -> None:
+    """β_g grows with g (the required damping g = |Im λ| / Re λ of the coalesced pair rises
+    from 0 at the onset), the onset β_cr stays; g = 0 gives β_g = β_cr; a negative g is
+    refused naming the key."""
     r = ss_result
-    assert r.strength is not None and r.strength >= 1e-4
-    assert all(c.strength < 1e-4 for c in r.coalescences if c.beta_onset < r.beta_cr)  # type: ignore[operator]
-    strict = ss_plate.flutter(min_strength=0.0)
-    assert strict.beta_cr is not None and strict.beta_cr <= r.beta_cr  # type: ignore[operator]
-    assert strict.coalescences[0].beta_onset == strict.beta_cr
-    with pytest.raises(ValueError, match="min_strength"):
-        ss_plate.flutter(min_strength=0.5)
+    assert r.beta_g is not None and r.beta_cr is not None
+    zero = ss_plate.flutter(structural_damping_g=0.0)
+    assert zero.beta_g == zero.beta_cr == pytest.approx(r.beta_cr, rel=1e-6)
+    more = ss_plate.flutter(structural_damping_g=0.03)
+    assert more.beta_cr == pytest.approx(r.beta_cr, rel=1e-6)
+    assert more.beta_g is not None and more.beta_g > r.beta_g
+    assert more.structural_damping_g == 0.03
+    with pytest.raises(ValueError, match="flutter.structural_damping_g"):
+        ss_plate.flutter(structural_damping_g=-0.01)
 
 
 def test_damping_raises_the_boundary(ss_plate: ae.Model, ss_result: ae.FlutterResult) -> None:
     r = ss_plate.flutter(mu=1e-3 * ss_plate.dofs, damping_ratio=0.0)
     assert r.damped is not None and r.damped.beta is not None
     assert r.damped.beta >= ss_result.beta_cr * 0.999  # type: ignore[operator]
+    # With damping the headline is the damped boundary (g defaults to 0).
+    assert r.beta_cr == r.damped.beta and r.structural_damping_g == 0.0
+    assert r.undamped_beta_cr == pytest.approx(ss_result.beta_cr, rel=1e-6)
     z = ss_plate.flutter(damping_ratio=0.02)
     assert z.damped is not None and z.damped.beta is not None
     mv = ss_plate.flutter(mach=2.0, velocity=600.0)
@@ -132,21 +141,24 @@ def test_wide_plate_loop_goes_past_120_modes() -> None:
     assert [s.modes for s in r.history][-3:] == [120, 180, 270]
 
 
-def test_weak_hump_comes_first_with_the_strong_onset_beside_it() -> None:
+def test_hump_below_g_is_listed_not_counted() -> None:
     """The clamped [0] plate of the seed's Fig. 1 (E1/E2 = 5): modes 3–4 coalesce weakly
-    at β ≈ 103.6 and split again near 132, before the strong modes 1–3 onset near 287.6
-    (the Rust tests `flutter::hump_inside_one_step_is_found` and
-    `flutter::march_agrees_with_a_uniform_scan`)."""
+    at β ≈ 103.6 and split again near 132 (a hump, peak g below 0.01), before the strong
+    modes 1–3 onset near 287.6 (the Rust tests `flutter::hump_inside_one_step_is_found` and
+    `flutter::march_agrees_with_a_uniform_scan`). At g = 0 the hump is the boundary."""
     mat = ae.Material(e1=5.0e6, e2=1.0e6, g12=0.35e6, nu12=0.3, rho=0.15e-3)
     bc = ae.BoundaryConditions("clamped")
-    res = ae.Model(ae.Plate(10.0, 10.0), ae.Laminate.single(mat, 0.1), bc, nx=8, ny=8).flutter()
-    assert res.coalescing_modes == (3, 4)
-    assert res.beta_cr == pytest.approx(103.59, rel=1e-3)
-    first = res.coalescences[0]
-    assert first.beta_end is not None and first.beta_end == pytest.approx(132.04, rel=1e-3)
-    assert res.strength is not None and res.strength < 0.01
-    assert res.first_strong is not None and res.first_strong.modes == (1, 3)
-    assert res.first_strong.beta_onset == pytest.approx(287.58, rel=1e-3)
+    model = ae.Model(ae.Plate(10.0, 10.0), ae.Laminate.single(mat, 0.1), bc, nx=8, ny=8)
+    res = model.flutter()
+    assert res.coalescing_modes == (1, 3)
+    assert res.beta_cr == pytest.approx(287.58, rel=1e-3)
+    hump = res.humps[0]
+    assert hump.modes == (3, 4) and hump.beta_onset == pytest.approx(103.59, rel=1e-3)
+    assert hump.beta_end is not None and hump.beta_end == pytest.approx(132.04, rel=1e-3)
+    assert 0.0 < hump.peak_g < 0.01
+    zero = model.flutter(structural_damping_g=0.0)
+    assert zero.coalescing_modes == (3, 4)
+    assert zero.beta_cr == pytest.approx(103.59, rel=1e-3) and zero.beta_g == zero.beta_cr
 
 
 def test_trailing_edge_clamped_panel_reports_static_divergence() -> None:

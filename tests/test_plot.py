@@ -27,10 +27,20 @@ def test_sweep_curve() -> None:
     assert len(ax.lines) == 2  # one per flow angle
     ax = plot.sweep_curve(s, "theta_deg", "frequency_1", by=[])
     assert len(ax.lines) == 1
-    ax = plot.sweep_curve(s, "theta_deg", "strong_beta_star_cr")
-    strong = [p["first_strong"]["beta_star_onset"] for p in s.points if p.get("first_strong")]
+    ax = plot.sweep_curve(s, "theta_deg", "beta_star_g")
+    want = [p["beta_star_g"] for p in s.points if p.get("beta_star_g") is not None]
     drawn = [y for line in ax.lines for y in line.get_ydata()]
-    assert strong and sorted(drawn) == pytest.approx(sorted(strong))
+    assert want and sorted(drawn) == pytest.approx(sorted(want))
+    plt.close("all")
+
+
+def test_vg(small_plate: ae.Model) -> None:
+    r = small_plate.flutter(modes=6, extend_past_boundary=1.5)
+    top, bottom = plot.vg(r)
+    marks = 0 if r.beta_g is None else 1  # the dotted beta_g line
+    assert len(bottom.lines) == 6 + marks  # one per branch
+    assert len(top.lines) == 7 + marks  # the branches and the g line
+    assert any(list(line.get_ydata()) == [r.structural_damping_g] * 2 for line in top.lines)
     plt.close("all")
 
 

@@ -82,8 +82,9 @@ fn bench(c: &mut Criterion) {
         beta_max: 4.0 * wmax / red.ka.norm_l2(),
         refine_tolerance: opts.refine_tolerance,
         record_loci: false,
-        stop: Stop::FirstOnset { min_strength: 0.0 },
+        stop: Stop::AtG,
         trusted: (opts.trusted_fraction * red.len() as f64).ceil() as usize,
+        g: 0.0,
     };
     let (found, _) = coalescences(&red.modes.omega2, red.ka.as_ref(), &search).expect("march");
     let beta_cr = found.first().map_or(1.0, |c| c.beta_onset);

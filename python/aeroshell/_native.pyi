@@ -182,8 +182,8 @@ class Model:
         modes: int | None = None,
         beta_max: float | None = None,
         full_order_check: bool = False,
-        extend_past_strong: float | None = 1.0,
-        min_strength: float = 0.0001,
+        extend_past_boundary: float | None = 1.0,
+        structural_damping_g: float | None = None,
     ) -> dict[str, Any]: ...
 
 @final
@@ -203,5 +203,7 @@ class Case:
     def flutter_kwargs(self) -> list[tuple[str, float | None]]: ...
     def __getnewargs__(self) -> tuple[str]: ...
 
-def run_case(case: Case, threads: int | None = None, progress: bool = False) -> str: ...
+def run_case(
+    case: Case, threads: int | None = None, progress: bool = False, structural_damping_g: float | None = None
+) -> str: ...
 def _raise_error(kind: str) -> None: ...

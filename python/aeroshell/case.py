@@ -79,18 +79,29 @@ class SweepResult:
         return cls(case=d["case"], points=d["points"], critical=d.get("critical") or [])
 
 
-def run_case(case: CaseLike, threads: int | None = 1, progress: bool = False) -> SweepResult:
+def run_case(
+    case: CaseLike,
+    threads: int | None = 1,
+    progress: bool = False,
+    structural_damping_g: float | None = None,
+) -> SweepResult:
     """Solves every point of a case (its sweep, or the one analysis) on ``threads`` worker
     threads (default 1: the unit of work to hand to dask or multiprocessing; ``None``: every
     core). A point that fails carries its reason in ``status``; only an invalid case raises.
-    With the default mesh, a point whose β_cr is a weak coalescence is solved again on
-    finer meshes until β_cr settles within 0.5 %, and a strong β_cr is confirmed on one
-    finer mesh (``mesh_history``, ``mesh_converged``; ``[mesh] converge = false`` turns it
-    off)."""
+    ``structural_damping_g``, when given, replaces the case's ``[flutter]`` value (see
+    :meth:`Model.flutter`). With the default mesh, each point's ``beta_g`` is confirmed on
+    one finer mesh, and refined further until it settles within 0.5 % where it moved or its
+    mode-count loop did not converge (``mesh_history``, ``mesh_converged``;
+    ``[mesh] converge = false`` turns it off)."""
     c = Case.of(case)
-    return SweepResult._from_json(_native.run_case(c._case, threads, progress))
+    return SweepResult._from_json(_native.run_case(c._case, threads, progress, structural_damping_g))
 
 
-def sweep(case: CaseLike, threads: int | None = None, progress: bool = False) -> SweepResult:
+def sweep(
+    case: CaseLike,
+    threads: int | None = None,
+    progress: bool = False,
+    structural_damping_g: float | None = None,
+) -> SweepResult:
     """As :func:`run_case`, in parallel over the points on every core by default."""
-    return run_case(case, threads=threads, progress=progress)
+    return run_case(case, threads=threads, progress=progress, structural_damping_g=structural_damping_g)

@@ -1,8 +1,11 @@
 """Flutter results as frozen dataclasses of plain data (picklable, comparable by field).
 
-Undamped, flutter is the lowest β at which two natural frequencies coalesce and turn
-complex (``beta_cr``); with aerodynamic damping μ or a modal damping ratio ζ the damped
-boundary (a root crossing into Re s > 0) is in ``damped``.
+The boundary follows the required-damping (V-g) criterion: ``beta_g`` is the least β at
+which a branch of the undamped reduced problem needs the structural damping g
+(``structural_damping_g``), |Im λ| / Re λ = g, and ``beta_cr`` is the onset of that
+branch's coalescence; humps whose peak g stays below g are in ``humps``. With aerodynamic
+damping μ or a modal damping ratio ζ both are the damped system's (a root crossing into
+Re s > 0; its required damping 2 Re s / |Im s| reaching g), the details in ``damped``.
 """
 
 from __future__ import annotations
@@ -35,20 +38,25 @@ def _pair(v: Any) -> tuple[int, int] | None:
 @dataclass(frozen=True)
 class Coalescence:
     """Two natural modes (1-based) whose ω² meet and turn complex at ``beta_onset`` and
-    split again at ``beta_end`` (``None``: not below the search limit). ``strength`` is
-    the growth rate over frequency just past onset (small for weak "hump" coalescences)."""
+    split again at ``beta_end`` (``None``: not below the search limit). ``peak_g`` is the
+    largest required damping of the pair over the interval, at ``beta_peak`` (a hump's
+    peak; ``inf`` where the pair reaches Re λ ≤ 0)."""
 
     modes: tuple[int, int]
     beta_onset: float
     beta_end: float | None
     omega: float
-    strength: float
+    peak_g: float
+    beta_peak: float
 
     @classmethod
     def _from(cls, d: dict[str, Any]) -> Coalescence:
         modes = _pair(d["modes"])
         assert modes is not None
-        return cls(modes, d["beta_onset"], d["beta_end"], d["omega"], d["strength"])
+        peak = d["peak_g"]
+        return cls(
+            modes, d["beta_onset"], d["beta_end"], d["omega"], float("inf") if peak is None else peak, d["beta_peak"]
+        )
 
 
 @dataclass(frozen=True)
@@ -70,24 +78,29 @@ class DampedBoundary:
     omega: float | None
     mu: float | None
     beta_eq16: float | None
+    beta_g: float | None = None
+    omega_g: float | None = None
 
 
 @dataclass(frozen=True, eq=False)
 class Loci:
     """Eigenvalue loci of the final basis: at each ``beta`` sample, each branch's frequency
-    Re √λ and growth rate |Im √λ| (branch i starts at natural mode i + 1);
-    ``frequency`` and ``growth`` are branches × samples."""
+    Re √λ, growth rate |Im √λ| and required damping g = |Im λ| / Re λ (branch i starts at
+    natural mode i + 1); ``frequency``, ``growth`` and ``damping`` are branches × samples."""
 
     beta: NDArray[np.float64]
     frequency: NDArray[np.float64]
     growth: NDArray[np.float64]
+    damping: NDArray[np.float64]
 
 
 @dataclass(frozen=True)
 class ModeCountStep:
-    """One step of the mode-count convergence loop: modes kept and the β_cr found."""
+    """One step of the mode-count convergence loop: modes kept, and the β_g (on which the
+    loop converges) and β_cr found."""
 
     modes: int
+    beta_g: float | None
     beta_cr: float | None
 
 
@@ -106,11 +119,17 @@ class FlutterResult:
     beta_cr: float | None
     omega_cr: float | None
     coalescing_modes: tuple[int, int] | None
-    strength: float | None
     lambda_cr: float | None
     beta_star_cr: float | None
     omega_star_cr: float | None
-    first_strong: Coalescence | None
+    beta_g: float | None
+    omega_g: float | None
+    lambda_g: float | None
+    beta_star_g: float | None
+    structural_damping_g: float
+    undamped_beta_cr: float | None
+    humps: tuple[Coalescence, ...]
+    warnings: tuple[str, ...]
     coalescences: tuple[Coalescence, ...]
     divergence: Divergence | None
     damped: DampedBoundary | None
@@ -159,11 +178,17 @@ class FlutterResult:
             beta_cr=d["beta_cr"],
             omega_cr=d["omega_cr"],
             coalescing_modes=_pair(d["coalescing_modes"]),
-            strength=d["strength"],
             lambda_cr=d["lambda_cr"],
             beta_star_cr=d["beta_star_cr"],
             omega_star_cr=d["omega_star_cr"],
-            first_strong=None if d["first_strong"] is None else Coalescence._from(d["first_strong"]),
+            beta_g=d["beta_g"],
+            omega_g=d["omega_g"],
+            lambda_g=d["lambda_g"],
+            beta_star_g=d["beta_star_g"],
+            structural_damping_g=d["structural_damping_g"],
+            undamped_beta_cr=d["undamped_beta_cr"],
+            humps=tuple(Coalescence._from(c) for c in d["humps"]),
+            warnings=tuple(d["warnings"]),
             coalescences=tuple(Coalescence._from(c) for c in d["coalescences"]),
             divergence=None
             if d["divergence"] is None
@@ -174,12 +199,13 @@ class FlutterResult:
                 beta=_array(loci["beta"]),
                 frequency=_matrix(loci["frequency"]),
                 growth=_matrix(loci["growth"]),
+                damping=_matrix([[float("inf") if g is None else g for g in b] for b in loci["damping"]]),
             ),
             mode_re=None if mode is None else _array(mode["re"]),
             mode_im=None if mode is None else _array(mode["im"]),
             modes_used=info["modes_used"],
             converged=info["converged"],
-            history=tuple(ModeCountStep(s["modes"], s["beta_cr"]) for s in info["history"]),
+            history=tuple(ModeCountStep(s["modes"], s["beta_g"], s["beta_cr"]) for s in info["history"]),
             beta_max=info["beta_max"],
             beta_searched=info["beta_searched"],
             dropped_modes=tuple(info["dropped_modes"]),

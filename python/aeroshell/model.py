@@ -280,8 +280,8 @@ class Model:
         modes: int | None = None,
         beta_max: float | None = None,
         full_order_check: bool = False,
-        extend_past_strong: float | None = 1.0,
-        min_strength: float = 1e-4,
+        extend_past_boundary: float | None = 1.0,
+        structural_damping_g: float | None = None,
     ) -> FlutterResult:
         """The flutter boundary in a supersonic flow at ``flow_angle_deg`` from α1.
 
@@ -291,17 +291,19 @@ class Model:
         ``modes`` fixes the modal basis (default: raised until β_cr converges);
         ``beta_max`` limits the search (default: from the modal spectrum).
         ``full_order_check`` verifies β_cr on the full system (small meshes only).
-        ``extend_past_strong``: the search ends at this factor × the first strong
-        coalescence's β (default 1: at it; e.g. 1.5 for loci past flutter in a
-        coalescence plot; ``None``: at ``beta_max``). ``coalescences`` lists every
-        interval opening below ``beta_searched``. ``min_strength``: coalescences weaker than
-        this (growth rate over frequency just past onset) are listed but are not β_cr
-        (near-crossings of nearly uncoupled modes, with no converged value); 0 makes β_cr
-        the first coalescence of any strength.
+        ``structural_damping_g``: the damping g the structure has; a branch flutters where
+        the damping it requires, |Im λ| / Re λ, reaches it (``beta_g``; ``beta_cr`` is the
+        onset of that branch's coalescence). ``None``: 0.01 without damping, 0 with
+        ``mu``/``velocity``/``damping_ratio`` (the damped system's boundary); 0 gives the
+        first coalescence of any strength. Humps whose peak g stays below it are in
+        ``humps``. ``extend_past_boundary``: the search ends at this factor × β_g
+        (default 1; e.g. 1.5 for loci past flutter in a coalescence or V-g plot; ``None``:
+        at ``beta_max``). ``coalescences`` lists every interval opening below
+        ``beta_searched``.
         """
         d = self._model.flutter(
             flow_angle_deg, mach, curvature_correction, mu, velocity, damping_ratio, modes, beta_max,
-            full_order_check, extend_past_strong, min_strength,
+            full_order_check, extend_past_boundary, structural_damping_g,
         )
         return FlutterResult._from_native(d)
 

@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     from .flutter import FlutterResult
     from .model import Model
 
-__all__ = ["coalescence_diagram", "mode_shape", "sweep_curve"]
+__all__ = ["coalescence_diagram", "mode_shape", "sweep_curve", "vg"]
 
 
 def _pyplot() -> Any:
@@ -58,6 +58,39 @@ def coalescence_diagram(result: FlutterResult, ax: Axes | None = None, growth: b
     return ax
 
 
+def vg(result: FlutterResult, axes: Sequence[Axes] | None = None, branches: int = 8) -> tuple[Axes, Axes]:
+    """The V-g and V-f plots flutter engineers read first: the required damping
+    g = |Im λ| / Re λ (top) and the frequency Re √λ (bottom) of the lowest ``branches``
+    branches and the coalescing pair against β, with the structural damping g (dashed red)
+    and β_g (dotted). ``axes``: two axes to draw on (default: a new figure). Pass a result
+    searched past its boundary (``extend_past_boundary=1.5``) to see the branch cross g."""
+    if axes is None:
+        plt = _pyplot()
+        fig, (top, bottom) = plt.subplots(2, 1, sharex=True)
+    else:
+        top, bottom = axes[0], axes[1]
+    loci = result.loci
+    pair = result.coalescing_modes or (0, 0)
+    g_line = result.structural_damping_g
+    clip = 4.0 * g_line if g_line > 0 else 0.05
+    for i in range(loci.frequency.shape[0]):
+        if i >= branches and i + 1 not in pair:
+            continue
+        label = f"mode {i + 1}"
+        g = np.where(np.isfinite(loci.damping[i]) & (loci.damping[i] <= clip), loci.damping[i], np.nan)
+        (line,) = top.plot(loci.beta, g, lw=1.2, label=label)
+        bottom.plot(loci.beta, loci.frequency[i], lw=1.2, color=line.get_color(), label=label)
+    top.axhline(g_line, ls="--", color="r", lw=1.0, label=f"g = {g_line:g}")
+    if result.beta_g is not None:
+        for a in (top, bottom):
+            a.axvline(result.beta_g, ls=":", color="k")
+    top.set_ylabel("required damping g")
+    bottom.set_ylabel("frequency (rad/s)")
+    bottom.set_xlabel("β")
+    top.legend(fontsize="small")
+    return top, bottom
+
+
 def sweep_curve(
     sweep_result: SweepResult,
     x: str,
@@ -68,9 +101,9 @@ def sweep_curve(
 ) -> Axes:
     """``y`` against ``x`` over a sweep's points (e.g. ``x="theta_deg"``, ``y="lambda_cr"``).
 
-    ``y`` may be any numeric record key, ``frequency_K`` for the K-th natural
-    frequency, or ``strong_beta_cr`` / ``strong_beta_star_cr`` for the onset of the first
-    strong coalescence (the sweep CLI's quantities of the same names). The points are grouped into one line per combination of the keys in
+    ``y`` may be any numeric record key (``beta_star_cr``, ``beta_star_g``, ``lambda_g``,
+    …) or ``frequency_K`` for the K-th natural frequency. The points are grouped into one
+    line per combination of the keys in
     ``by`` (default: every other swept key). Points without a value (no flutter, failed)
     are left out."""
     ax = _axes(ax)
@@ -103,11 +136,7 @@ def _value(p: dict[str, Any], y: str) -> float | None:
         freqs = p.get("frequencies_rad_s") or []
         k = int(y[len("frequency_") :])
         return float(freqs[k - 1]) if 0 < k <= len(freqs) else None
-    if y in ("strong_beta_cr", "strong_beta_star_cr"):
-        strong = p.get("first_strong") or {}
-        v = strong.get("beta_onset" if y == "strong_beta_cr" else "beta_star_onset")
-    else:
-        v = p.get(y)
+    v = p.get(y)
     return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else None
 
 

@@ -34,12 +34,19 @@ pub(crate) fn model_of(case: &Case) -> Result<Model, Error> {
 }
 
 /// Every point of `case`, solved in parallel: the JSON of the CLI's results.json.
+/// `structural_damping_g`, when given, replaces the case's `[flutter]` value.
 pub(crate) fn run_json(
     case: &Case,
     threads: Option<usize>,
     progress: bool,
+    structural_damping_g: Option<f64>,
 ) -> Result<String, Error> {
-    let out = aeroshell_sweep::run_case(case, &aeroshell_sweep::RunOptions { threads, progress })?;
+    let mut case = case.clone();
+    if let Some(g) = structural_damping_g {
+        case.flutter.structural_damping_g = Some(g);
+        case.validate()?;
+    }
+    let out = aeroshell_sweep::run_case(&case, &aeroshell_sweep::RunOptions { threads, progress })?;
     serde_json::to_string(&out).map_err(|e| Error::Internal(e.to_string()))
 }
 
@@ -60,8 +67,8 @@ pub(crate) fn request_of(case: &Case) -> Request {
         modes: case.modes.count.map(|c| c as usize),
         beta_max: a.beta_max,
         full_order_check: false,
-        extend_past_strong: aeroshell::flutter::FlutterOptions::default().extend_past_strong,
-        min_strength: aeroshell::flutter::FlutterOptions::default().min_strength,
+        extend_past_boundary: aeroshell::flutter::FlutterOptions::default().extend_past_boundary,
+        structural_damping_g: case.flutter.structural_damping_g,
     }
 }
 
@@ -152,6 +159,7 @@ impl PyCase {
             ("damping_ratio", Some(r.damping_ratio)),
             ("modes", r.modes.map(|m| m as f64)),
             ("beta_max", r.beta_max),
+            ("structural_damping_g", r.structural_damping_g),
         ]
     }
 

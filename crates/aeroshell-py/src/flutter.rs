@@ -20,8 +20,8 @@ pub(crate) struct Request {
     pub modes: Option<usize>,
     pub beta_max: Option<f64>,
     pub full_order_check: bool,
-    pub extend_past_strong: Option<f64>,
-    pub min_strength: f64,
+    pub extend_past_boundary: Option<f64>,
+    pub structural_damping_g: Option<f64>,
 }
 
 impl Request {
@@ -74,8 +74,8 @@ impl Request {
             modes: self.modes,
             beta_max: self.beta_max,
             full_order_check: self.full_order_check,
-            extend_past_strong: self.extend_past_strong,
-            min_strength: self.min_strength,
+            extend_past_boundary: self.extend_past_boundary,
+            structural_damping_g: self.structural_damping_g,
             ..FlutterOptions::default()
         };
         Ok((flow, opts))
@@ -105,6 +105,14 @@ pub(crate) fn result_json(model: &Model, r: &FlutterResult) -> Result<Value, Err
         o.insert(
             "omega_star_cr".into(),
             json!(r.omega_cr.map(|w| w * a * a * (rho_h / e2h3).sqrt())),
+        );
+        o.insert(
+            "lambda_g".into(),
+            json!(r.beta_g.map(|b| b * a.powi(3) / d)),
+        );
+        o.insert(
+            "beta_star_g".into(),
+            json!(r.beta_g.map(|b| b * a.powi(3) / e2h3)),
         );
         o.insert("reference_length".into(), json!(a));
         o.insert("reference_rigidity".into(), json!(d));

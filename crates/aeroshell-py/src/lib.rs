@@ -51,18 +51,19 @@ mod _native {
     /// results as JSON text: `{"case": …, "points": […], "critical": …}`, the records of
     /// the CLI's results.json. `threads = None` uses every core.
     #[pyfunction]
-    #[pyo3(signature = (case, threads = None, progress = false))]
+    #[pyo3(signature = (case, threads = None, progress = false, structural_damping_g = None))]
     fn run_case(
         py: Python<'_>,
         case: &crate::case::PyCase,
         threads: Option<usize>,
         progress: bool,
+        structural_damping_g: Option<f64>,
     ) -> PyResultA<String> {
         if threads == Some(0) {
             return Err(Error::invalid("threads", 0, ">= 1 (or None for every core)").into());
         }
         Ok(run(py, || {
-            crate::case::run_json(&case.case, threads, progress)
+            crate::case::run_json(&case.case, threads, progress, structural_damping_g)
         })?)
     }
 

@@ -312,7 +312,7 @@ impl PyModel {
     }
 
     /// Flutter boundary; see `aeroshell.Model.flutter`. Returns plain data (dict).
-    #[pyo3(signature = (flow_angle_deg = 0.0, mach = None, curvature_correction = false, mu = None, velocity = None, damping_ratio = 0.0, modes = None, beta_max = None, full_order_check = false, extend_past_strong = Some(1.0), min_strength = 1e-4), text_signature = "(self, /, flow_angle_deg=0.0, mach=None, curvature_correction=False, mu=None, velocity=None, damping_ratio=0.0, modes=None, beta_max=None, full_order_check=False, extend_past_strong=1.0, min_strength=0.0001)")]
+    #[pyo3(signature = (flow_angle_deg = 0.0, mach = None, curvature_correction = false, mu = None, velocity = None, damping_ratio = 0.0, modes = None, beta_max = None, full_order_check = false, extend_past_boundary = Some(1.0), structural_damping_g = None), text_signature = "(self, /, flow_angle_deg=0.0, mach=None, curvature_correction=False, mu=None, velocity=None, damping_ratio=0.0, modes=None, beta_max=None, full_order_check=False, extend_past_boundary=1.0, structural_damping_g=None)")]
     fn flutter<'py>(
         &self,
         py: Python<'py>,
@@ -325,8 +325,8 @@ impl PyModel {
         modes: Option<usize>,
         beta_max: Option<f64>,
         full_order_check: bool,
-        extend_past_strong: Option<f64>,
-        min_strength: f64,
+        extend_past_boundary: Option<f64>,
+        structural_damping_g: Option<f64>,
     ) -> PyResultA<Bound<'py, PyAny>> {
         let req = crate::flutter::Request {
             flow_angle_deg,
@@ -338,8 +338,8 @@ impl PyModel {
             modes,
             beta_max,
             full_order_check,
-            extend_past_strong,
-            min_strength,
+            extend_past_boundary,
+            structural_damping_g,
         };
         crate::flutter::flutter(py, &self.0, &req)
     }

@@ -10,6 +10,7 @@ mod aero;
 mod boundary;
 pub(crate) mod check;
 mod expected;
+mod flutter;
 mod geometry;
 mod laminate;
 mod material;
@@ -23,6 +24,7 @@ pub(crate) mod testing;
 pub use aero::{AeroDamping, AeroSpec};
 pub use boundary::{BoundarySpec, Edge, EdgeCondition};
 pub use expected::{DEFAULT_REL_TOL, ExpectedSpec, QUANTITIES, is_quantity};
+pub use flutter::FlutterSpec;
 pub use geometry::{GeometryKind, GeometrySpec};
 pub use laminate::{LaminateSpec, PlySpec};
 pub use material::MaterialSpec;
@@ -103,6 +105,9 @@ pub struct Case {
     /// Shells of revolution (optional).
     #[serde(default)]
     pub shell: ShellSpec,
+    /// The flutter criterion (optional).
+    #[serde(default)]
+    pub flutter: FlutterSpec,
     /// Swept keys; expanded by [`crate::plan::plan`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sweep: Option<SweepSpec>,
@@ -175,6 +180,7 @@ impl Case {
         self.aero.validate()?;
         self.modes.validate()?;
         self.shell.validate(kind)?;
+        self.flutter.validate()?;
         // formulation.md: the symmetric strip is right only with flow along the generator.
         let psi = self.aero.flow_angle_deg;
         if kind.is_revolution()

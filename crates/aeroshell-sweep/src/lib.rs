@@ -27,7 +27,7 @@ pub mod verify;
 
 pub use case::{Case, CaseError, load_case};
 pub use critical::CriticalRecord;
-pub use output::write_outputs;
+pub use output::{write_outputs, write_vg};
 pub use plan::{Point, minimize_groups, plan};
 pub use record::PointRecord;
 pub use run::{RunOptions, RunOutput, run_case};

@@ -1,5 +1,6 @@
-//! `sweep CASE.toml [--out DIR] [--threads N] [--quiet] [--vtu] [--no-plots] [--check] [--resume]`:
-//! runs a case file and writes `results.json`, `results.csv`, plots and mode shapes.
+//! `sweep CASE.toml [--out DIR] [--threads N] [--quiet] [--vtu] [--vg] [--no-plots] [--check]
+//! [--resume]`: runs a case file and writes `results.json`, `results.csv`, plots and mode
+//! shapes.
 //!
 //! While it runs, the finished points are kept in `DIR/results.partial.jsonl` (rewritten
 //! atomically at most once a second, per-point plots and mode shapes written as their
@@ -17,7 +18,7 @@
 use aeroshell_sweep::run::{Checkpoint, run_case_checkpointed};
 use aeroshell_sweep::summary::summary;
 use aeroshell_sweep::verify::check;
-use aeroshell_sweep::{RunOptions, load_case, write_outputs};
+use aeroshell_sweep::{RunOptions, load_case, write_outputs, write_vg};
 use clap::Parser;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -42,6 +43,10 @@ struct Cli {
     /// Also write mode shapes as modes_<index>.vtu.
     #[arg(long)]
     vtu: bool,
+    /// V-g data: the loci of the points with coalescence diagrams go into results.json,
+    /// and their V-g and V-f plots into vg_<index>.svg, vf_<index>.svg.
+    #[arg(long)]
+    vg: bool,
     /// Write SVG plots (the default).
     #[arg(long, overrides_with = "no_plots")]
     plots: bool,
@@ -85,7 +90,10 @@ fn run(cli: &Cli) -> Result<bool, String> {
         );
     }
     let run = run_case_checkpointed(&case, &opts, &checkpoint).map_err(|e| e.to_string())?;
-    let out = run.output;
+    let mut out = run.output;
+    if cli.vg {
+        write_vg(&mut out, &dir, !cli.no_plots).map_err(|e| e.to_string())?;
+    }
     write_outputs(&out, &dir, !cli.no_plots, cli.vtu).map_err(|e| e.to_string())?;
     match std::fs::remove_file(&checkpoint.path) {
         Ok(()) => {}

@@ -153,6 +153,7 @@ pub fn flutter_options(case: &Case) -> FlutterOptions {
     FlutterOptions {
         modes: case.modes.count.map(|v| v as usize),
         beta_max: case.aero.beta_max,
+        structural_damping_g: case.flutter.structural_damping_g,
         eigen: EigenOptions {
             par: Par::Seq,
             ..EigenOptions::default()

@@ -7,7 +7,7 @@ mod parts;
 
 pub use params::{Param, Params};
 pub use parts::{
-    BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, MeshStepRecord,
+    BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, LociRecord, MeshStepRecord,
     ModeCountRecord,
 };
 
@@ -33,7 +33,12 @@ pub struct PointRecord {
     pub frequencies_rad_s: Option<Vec<f64>>,
     /// ω* of the same modes.
     pub frequency_star: Option<Vec<f64>>,
-    /// Critical β (null: no flutter below `beta_max`).
+    /// The structural damping g of the boundary (`flutter.structural_damping_g`, or its
+    /// default: 0.01 undamped, 0 with damping in the case).
+    pub structural_damping_g: Option<f64>,
+    /// The flutter boundary β_cr (null: no flutter below `beta_max`): the onset of the
+    /// coalescence interval whose pair reaches g (β_g where the pair is complex from
+    /// β = 0⁺); with damping in the case, the damped system's boundary.
     pub beta_cr: Option<f64>,
     /// Frequency at flutter, rad/s.
     pub omega_cr_rad_s: Option<f64>,
@@ -45,10 +50,23 @@ pub struct PointRecord {
     pub lambda_cr: Option<f64>,
     /// ω*_cr = ω_cr a² √(ρh/(E2 h³)).
     pub omega_star_cr: Option<f64>,
-    /// Strength of the first coalescence.
-    pub strength: Option<f64>,
-    /// The first coalescence at least the core's `strong_threshold` strong.
-    pub first_strong: Option<CoalescenceRecord>,
+    /// β_g: the least β at which the required damping of a branch reaches
+    /// `structural_damping_g` (with damping in the case: of a damped root).
+    pub beta_g: Option<f64>,
+    /// β*_g.
+    pub beta_star_g: Option<f64>,
+    /// λ_g.
+    pub lambda_g: Option<f64>,
+    /// Frequency at β_g, rad/s.
+    pub omega_g_rad_s: Option<f64>,
+    /// The undamped β_cr (equal to `beta_cr` without damping in the case).
+    pub undamped_beta_cr: Option<f64>,
+    /// The coalescence intervals opening below β_g other than β_cr's: humps whose peak g
+    /// stays below `structural_damping_g`.
+    pub humps: Option<Vec<CoalescenceRecord>>,
+    /// Where the headline needs care (a hump's peak g within a factor 2 of
+    /// `structural_damping_g`; a pair complex from β = 0⁺); empty when none.
+    pub warnings: Vec<String>,
     /// Every coalescence interval found.
     pub coalescences: Option<Vec<CoalescenceRecord>>,
     /// The first static divergence below `beta_searched` (a real ω² through zero; null:
@@ -58,15 +76,16 @@ pub struct PointRecord {
     pub damped: Option<DampedRecord>,
     /// Modes in the final flutter basis.
     pub modes_used: Option<usize>,
-    /// Whether β_cr converged in the mode count (null for a fixed `modes.count`: no loop).
+    /// Whether β_g converged in the mode count (null for a fixed `modes.count`: no loop).
     pub mode_count_converged: Option<bool>,
-    /// β_cr against mode count.
+    /// β_g and β_cr against mode count.
     pub mode_count_history: Option<Vec<ModeCountRecord>>,
-    /// Whether β_cr settled in the mesh-convergence check: within 0.5 % on the last two
-    /// meshes (a weak coalescence: three meshes at least; a strong one of pure modes:
-    /// confirmed by one finer mesh). Null: not checked (no boundary, a given mesh).
+    /// Whether β_g settled in the mesh-convergence check: confirmed within 0.5 % by one
+    /// finer mesh, or (a point whose mode-count loop did not settle, or that moved)
+    /// within 0.5 % on the last two of three meshes at least. Null: not checked (no
+    /// boundary, a given mesh).
     pub mesh_converged: Option<bool>,
-    /// β_cr on each mesh of the check, the last one reported (null: not checked).
+    /// β_g and β_cr on each mesh of the check, the last one reported (null: not checked).
     pub mesh_history: Option<Vec<MeshStepRecord>>,
     /// On a strip exact for its wall (cyclic, or symmetric without bending–twisting
     /// coupling), with flutter: the least share of harmonic n among the kept modes up
@@ -94,6 +113,9 @@ pub struct PointRecord {
     pub other_harmonic_modes: Option<Vec<usize>>,
     /// Free DOFs of the model.
     pub dofs: Option<usize>,
+    /// V-g and V-f data of the tracked branches (only when asked for: `sweep --vg`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub loci: Option<LociRecord>,
 }
 
 /// How the point was modelled: known before (and without) a solution.
@@ -133,8 +155,14 @@ impl PointRecord {
             beta_star_cr: None,
             lambda_cr: None,
             omega_star_cr: None,
-            strength: None,
-            first_strong: None,
+            structural_damping_g: None,
+            beta_g: None,
+            beta_star_g: None,
+            lambda_g: None,
+            omega_g_rad_s: None,
+            undamped_beta_cr: None,
+            humps: None,
+            warnings: Vec::new(),
             coalescences: None,
             divergence: None,
             damped: None,
@@ -153,12 +181,13 @@ impl PointRecord {
             dropped_modes: None,
             other_harmonic_modes: None,
             dofs: None,
+            loci: None,
         }
     }
 
     /// The record of a solved point.
     pub fn solved(setup: &PointSetup, s: &Scales, r: &FlutterResult, dofs: usize) -> Self {
-        // β_cr's pair: negligible crossings (below `min_strength`) may open before it.
+        // β_cr's pair: humps may open before it.
         let first = r.critical();
         let mut out = Self::failed(setup, "ok".into(), Some(r.frequencies.clone()));
         out.beta_cr = r.beta_cr;
@@ -167,11 +196,19 @@ impl PointRecord {
         out.beta_star_cr = r.beta_cr.map(|b| s.beta_star(b));
         out.lambda_cr = r.beta_cr.map(|b| s.lambda(b));
         out.omega_star_cr = r.omega_cr.map(|w| s.omega_star(w));
-        out.strength = r.strength;
-        out.first_strong = r
-            .first_strong
-            .as_ref()
-            .map(|c| CoalescenceRecord::new(c, s));
+        out.structural_damping_g = Some(r.structural_damping_g);
+        out.beta_g = r.beta_g;
+        out.beta_star_g = r.beta_g.map(|b| s.beta_star(b));
+        out.lambda_g = r.beta_g.map(|b| s.lambda(b));
+        out.omega_g_rad_s = r.omega_g;
+        out.undamped_beta_cr = r.undamped_beta_cr;
+        out.humps = Some(
+            r.humps
+                .iter()
+                .map(|c| CoalescenceRecord::new(c, s))
+                .collect(),
+        );
+        out.warnings = r.warnings.clone();
         out.coalescences = Some(
             r.coalescences
                 .iter()
@@ -189,6 +226,7 @@ impl PointRecord {
                 .iter()
                 .map(|h| ModeCountRecord {
                     modes: h.modes,
+                    beta_g: h.beta_g,
                     beta_cr: h.beta_cr,
                 })
                 .collect(),
@@ -210,8 +248,9 @@ impl PointRecord {
     }
 
     /// A named scalar result (`beta_cr`, `beta_star_cr`, `lambda_cr`, `omega_cr_rad_s`,
-    /// `omega_star_cr`, `frequency_K`, `frequency_star_K`), when the point was solved
-    /// (status `ok`) and the value is finite.
+    /// `omega_star_cr`, `beta_g`, `beta_star_g`, `lambda_g`, `undamped_beta_cr`,
+    /// `frequency_K`, `frequency_star_K`), when the point was solved (status `ok`) and the
+    /// value is finite.
     pub fn quantity(&self, name: &str) -> Option<f64> {
         if self.status != "ok" {
             return None;
@@ -226,8 +265,10 @@ impl PointRecord {
             "lambda_cr" => self.lambda_cr,
             "omega_cr_rad_s" => self.omega_cr_rad_s,
             "omega_star_cr" => self.omega_star_cr,
-            "strong_beta_cr" => self.first_strong.as_ref().map(|c| c.beta_onset),
-            "strong_beta_star_cr" => self.first_strong.as_ref().map(|c| c.beta_star_onset),
+            "beta_g" => self.beta_g,
+            "beta_star_g" => self.beta_star_g,
+            "lambda_g" => self.lambda_g,
+            "undamped_beta_cr" => self.undamped_beta_cr,
             _ => {
                 if let Some(k) = name.strip_prefix("frequency_star_") {
                     nth(&self.frequency_star, k)
@@ -285,18 +326,14 @@ pub(crate) mod tests {
         assert_eq!(r.quantity("frequency_0"), None);
         assert_eq!(r.quantity("frequency_4"), None);
         assert_eq!(r.quantity("lambda_cr"), None);
+        assert_eq!(r.quantity("beta_g"), None);
+        r.beta_g = Some(30.0);
+        r.beta_star_g = Some(300.0);
+        assert_eq!(r.quantity("beta_g"), Some(30.0));
+        assert_eq!(r.quantity("beta_star_g"), Some(300.0));
         assert_eq!(r.quantity("strong_beta_cr"), None);
-        r.first_strong = Some(CoalescenceRecord {
-            modes: [1, 2],
-            beta_onset: 30.0,
-            beta_star_onset: 300.0,
-            beta_end: None,
-            omega: 5.0,
-            strength: 0.02,
-        });
-        assert_eq!(r.quantity("strong_beta_cr"), Some(30.0));
-        assert_eq!(r.quantity("strong_beta_star_cr"), Some(300.0));
-        r.first_strong = None;
+        r.beta_g = None;
+        r.beta_star_g = None;
         let j = serde_json::to_string(&r).unwrap();
         assert!(
             j.starts_with(r#"{"index":3,"theta_deg":22.5,"n":9,"status":"ok","#),

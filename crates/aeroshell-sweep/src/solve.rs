@@ -30,6 +30,7 @@ fn structure_key(case: &Case) -> String {
     let mut c = case.clone();
     c.aero = Default::default();
     c.modes.damping_ratio = 0.0;
+    c.flutter = Default::default();
     c.expected = None;
     serde_json::to_string(&c).unwrap_or_default()
 }
@@ -160,15 +161,16 @@ fn flutter(
     setup: &PointSetup,
     detail: bool,
 ) -> Result<Outcome, CaseError> {
-    let (_, lam, _, _, flow, _) = model::build(&point.case)?;
+    let (_, lam, _, _, flow, fo) = model::build(&point.case)?;
     let scales = Scales::of(&point.case, &lam);
     // A coalescence diagram shows the loci past the flutter onset.
     let extend = if detail {
         Some(DIAGRAM_EXTENSION)
     } else {
-        bases.options().extend_past_strong
+        bases.options().extend_past_boundary
     };
-    let mut r = match bases.flutter_extended(&flow, extend) {
+    // Points of one structure may differ in their structural damping g.
+    let mut r = match bases.flutter_at(&flow, extend, fo.structural_damping_g) {
         Ok(r) => r,
         Err(e) => {
             let low = bases
@@ -276,7 +278,6 @@ fn solve_group<'p>(
     let check = case.mesh.converges().then(|| {
         MeshCheck::new(
             &outcomes,
-            fo.strong_threshold,
             case.geometry.kind.is_revolution(),
             setups[0].mesh,
         )
@@ -295,7 +296,7 @@ fn solve_group<'p>(
     }
 }
 
-/// Relative change of β_cr between meshes that counts as converged.
+/// Relative change of β_g between meshes that counts as converged.
 const MESH_TOLERANCE: f64 = 5e-3;
 /// Refinements of the mesh-convergence check at most.
 const MESH_REFINEMENTS: usize = 3;
@@ -305,53 +306,37 @@ const MESH_MAX_ELEMENTS: usize = 4096;
 /// check refines the circumferential mesh (`FlutterInfo::circumferential_purity`).
 const PURITY_MIN: f64 = 0.99999;
 
-/// The mesh-convergence check of one group. A weak coalescence (strength below the
-/// strong threshold) opens where two modes' small frequency gap says, and the mesh
-/// error of that gap is amplified in β: a clamped spherical panel's weak modes 3–4
-/// onset moved by 16 % from its 9 × 9 default to 32 × 32 while its frequencies were
-/// within 0.3 %, and a weak crossing that passes `min_strength` on one mesh can fall
-/// below it on the next (a [45/−45]s square plate: β* 44.7 on 8 × 8, then 223.4, its
-/// strong modes 1–2). So every point of the group whose β_cr is such a coalescence is
-/// solved again on meshes refined by 1.5 in each direction (along the generator only,
-/// on a strip), one shared model and basis ladder per mesh, until the last change of
-/// β_cr is within 0.5 % and no larger than the change before it (so three meshes at
-/// least); at most three refinements and 64 × 64 elements. The last mesh's result is
-/// reported, with the history. Strong coalescences (the classical plate and shell
-/// boundaries, converged on the default meshes: `crates/aeroshell/tests/`) are
-/// confirmed on one refinement (below).
+/// The mesh-convergence check of one group, judged on β_g (the headline's certificate;
+/// the onset β_cr of a weakly coupled pair follows the small frequency gap that opens it,
+/// where its g-crossing moves little).
+///
+/// Every point with a boundary is *confirmed* on the first refinement (1.5 × in each
+/// direction; along the generator only, on a strip): where β_g there agrees within 0.5 %
+/// it is settled. A point that moved, or whose mode-count loop did not converge (the
+/// basis missed something, and a finer mesh can show it), goes on under the three-mesh
+/// rule: refined by 1.5 until the last change of β_g is within 0.5 % and no larger than
+/// the change before it; at most three refinements and 64 × 64 elements. The last mesh's
+/// result is reported, with the history. Humps whose peak g stays below the structural g
+/// set nothing off: they are not the boundary.
 ///
 /// On a strip exact for its wall a point is also checked, in the circumferential mesh,
 /// when its modes up to β_cr's pair are not pure harmonics of n (share below
 /// [`PURITY_MIN`]): a mode of another harmonic near-degenerate with an n-wave mode
 /// leaks into it on a coarse θ mesh (a 60° [0/90/0] cone at n = 2 on the 2-element
-/// quarter strip: share 0.985, its strong β_cr 3 % low, frequencies right to 5 digits;
-/// a 15° one: 0.99957, −5 % against Ritz; fine meshes: 1 − 1e-7).
+/// quarter strip: share 0.985, its β_cr 3 % low, frequencies right to 5 digits).
 /// Such points (and a point checked along the generator once a finer mesh's modes are
 /// aliased) have ny refined by 1.5 at each step (rounded up to even, so that a
 /// quarter strip stays one), until the same agreement.
-///
-/// A point whose mode-count loop did not converge is checked as a weak one: the basis
-/// missed something, and a finer mesh can show it (a 15° [0/90/0] cone at n = 5: a
-/// strong pair 6–8 at 100 modes, unconverged, +8 % against Ritz; on 30 and 45 axial
-/// elements a weak pair 29–30 comes first, converged in the mode count, within 0.5 %).
-///
-/// Every other point with a boundary (a strong β_cr, pure modes) is *confirmed* on the
-/// first refinement (along the generator on a strip): where that mesh agrees within
-/// 0.5 % it is settled, otherwise it goes on as a weak one. A strong β_cr can be wrong
-/// on the default mesh because a weak pair below it does not coalesce there, or only
-/// negligibly: thin clamped curved panels of the survey against the curved-panel Ritz —
-/// a [0/90] cylindrical panel (a = b = 10, R = 200, h = 0.02) strong pair 2–4 at 3.286
-/// on its 12 × 12 default, +6 % (18 × 18 shows weak pair 7–8 at 3.102, the Ritz 3.099);
-/// a [45/−45] shallow spherical one (10 × 5, R = 200, h = 0.1) strong 1–2 at 733 on
-/// 16 × 8, +95 %, its pair 10–11 negligible there (7e-5) and at 375.6 in the Ritz.
 ///
 /// The check runs one refinement at a time across all groups of a sweep
 /// ([`solve_points`]), so that the cores share each level's solves rather than wait on
 /// one group's chain of finer meshes.
 struct MeshCheck {
-    /// Weak, or a mode-count loop that did not settle: checked along the generator.
+    /// A mode-count loop that did not settle: checked along the generator on three
+    /// meshes at least.
     weak: Vec<bool>,
-    /// Strong and pure: confirmed by the first refinement alone when it agrees.
+    /// Settled: confirmed by the first refinement alone when it agrees (an aliased point
+    /// is refined around the circumference too).
     confirm: Vec<bool>,
     /// Aliased modes (on this or a finer mesh): checked around the circumference.
     impure: Vec<bool>,
@@ -368,7 +353,7 @@ struct MeshCheck {
 
 /// A solved point with a flutter boundary.
 fn solved_ok(o: &Outcome) -> bool {
-    o.record.status == "ok" && o.record.beta_cr.is_some()
+    o.record.status == "ok" && o.record.beta_g.is_some()
 }
 
 /// β_cr of point `o` on aliased modes ([`PURITY_MIN`]).
@@ -384,24 +369,21 @@ fn step_record(o: &Outcome) -> MeshStepRecord {
     MeshStepRecord {
         nx: o.record.mesh_nx,
         ny: o.record.mesh_ny,
+        beta_g: o.record.beta_g,
         beta_cr: o.record.beta_cr,
     }
 }
 
 impl MeshCheck {
     /// The check of a group's `outcomes` on its mesh `mesh`.
-    fn new(outcomes: &[Outcome], strong: f64, revolution: bool, mesh: (usize, usize)) -> Self {
+    fn new(outcomes: &[Outcome], revolution: bool, mesh: (usize, usize)) -> Self {
         let weak: Vec<bool> = outcomes
             .iter()
-            .map(|o| {
-                solved_ok(o)
-                    && (o.record.strength.is_some_and(|s| s < strong)
-                        || o.record.mode_count_converged == Some(false))
-            })
+            .map(|o| solved_ok(o) && o.record.mode_count_converged == Some(false))
             .collect();
         let impure: Vec<bool> = outcomes.iter().map(aliased).collect();
         let confirm: Vec<bool> = (0..outcomes.len())
-            .map(|k| solved_ok(&outcomes[k]) && !weak[k] && !impure[k])
+            .map(|k| solved_ok(&outcomes[k]) && !weak[k])
             .collect();
         let checked: Vec<usize> = (0..outcomes.len())
             .filter(|&k| weak[k] || impure[k] || confirm[k])
@@ -500,7 +482,7 @@ impl MeshCheck {
             // before it (three meshes at least: two can agree by a crossing of a
             // non-monotone history — a clamped–SS [45/−45]s plate at ψ = 60°: 8², 12²
             // within 0.4 %, its neighbouring angles still moving by 1–3 % on 18²).
-            let change = |x: &MeshStepRecord, y: &MeshStepRecord| match (x.beta_cr, y.beta_cr) {
+            let change = |x: &MeshStepRecord, y: &MeshStepRecord| match (x.beta_g, y.beta_g) {
                 (Some(x), Some(y)) => ((y - x) / y).abs(),
                 _ => f64::INFINITY,
             };
@@ -509,7 +491,7 @@ impl MeshCheck {
                     let (last, prev) = (change(b, c), change(a, b));
                     last <= MESH_TOLERANCE && last <= prev
                 }
-                // A strong point is confirmed by one finer mesh; one that moved goes on
+                // A settled point is confirmed by one finer mesh; one that moved goes on
                 // under the three-mesh rule.
                 [a, b] if self.confirm[k] => change(a, b) <= MESH_TOLERANCE,
                 _ => false,

@@ -1,6 +1,8 @@
 //! The summary table printed by `sweep`: one line per point with its swept values,
-//! β*_cr, λ_cr, ω*_cr, the coalescing modes (starred when β_cr did not converge in the
-//! mode count, marked ~ when the mesh check did not converge), λ of static divergence where any point has one, and the status; then the critical points.
+//! β*_cr, β*_g, λ_cr, ω*_cr, the coalescing modes (starred when β_g did not converge in
+//! the mode count, marked ~ when the mesh check did not converge, ! when the point has
+//! warnings), λ of static divergence where any point has one, and the status; then the
+//! critical points.
 
 use crate::run::RunOutput;
 use std::fmt::Write;
@@ -21,7 +23,7 @@ fn row(cells: &[String], widths: &[usize]) -> String {
 pub fn summary(out: &RunOutput) -> String {
     let mut head: Vec<String> = vec!["#".into()];
     head.extend(out.sweep_keys.iter().cloned());
-    head.extend(["beta*", "lambda", "omega*", "modes"].map(String::from));
+    head.extend(["beta*", "beta*_g", "lambda", "omega*", "modes"].map(String::from));
     // Static divergence gets a column only where some point has one.
     let divergence = out.points.iter().any(|p| p.divergence.is_some());
     if divergence {
@@ -35,6 +37,7 @@ pub fn summary(out: &RunOutput) -> String {
             let mut r = vec![p.index.to_string()];
             r.extend(p.params.0.iter().map(|v| v.display()));
             r.push(num(p.beta_star_cr));
+            r.push(num(p.beta_star_g));
             r.push(num(p.lambda_cr));
             r.push(num(p.omega_star_cr));
             let star = if p.mode_count_converged == Some(false) {
@@ -47,8 +50,9 @@ pub fn summary(out: &RunOutput) -> String {
             } else {
                 ""
             };
+            let warn = if p.warnings.is_empty() { "" } else { "!" };
             let pair = p.coalescing_modes.map(|[i, j]| format!("{i}-{j}"));
-            r.push(pair.unwrap_or_else(|| "-".into()) + star + mesh);
+            r.push(pair.unwrap_or_else(|| "-".into()) + star + mesh + warn);
             if divergence {
                 r.push(num(p.divergence.as_ref().map(|d| d.lambda)));
             }
@@ -74,10 +78,14 @@ pub fn summary(out: &RunOutput) -> String {
         .iter()
         .any(|p| p.mode_count_converged == Some(false))
     {
-        s += "* β_cr not converged in the mode count (see mode_count_history)\n";
+        s += "* β_g not converged in the mode count (see mode_count_history)\n";
     }
     if out.points.iter().any(|p| p.mesh_converged == Some(false)) {
-        s += "~ weak β_cr not converged in the mesh (see mesh_history)\n";
+        s += "~ β_g not converged in the mesh (see mesh_history)\n";
+    }
+    if out.points.iter().any(|p| !p.warnings.is_empty()) {
+        s += "! see the point's warnings (a hump near the structural damping g, or a pair \
+              complex from beta = 0+)\n";
     }
     if divergence {
         s += "div lambda: static divergence (a real ω² through zero), reported beside β_cr \

@@ -185,12 +185,7 @@ fn selected_sweeps_have_the_seeds_values() {
     let min = &fig08.sweep.as_ref().expect("sweep").minimize;
     assert_eq!(
         min,
-        &[
-            "beta_cr",
-            "frequency_1",
-            "frequency_2",
-            "strong_beta_star_cr"
-        ]
+        &["beta_cr", "frequency_1", "frequency_2", "beta_star_g"]
     );
     let p = &plan(&fig08).expect("plans")[2 * 25];
     assert_eq!(

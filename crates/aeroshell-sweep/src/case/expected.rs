@@ -15,17 +15,18 @@ use std::fmt;
 pub const DEFAULT_REL_TOL: f64 = 0.01;
 
 /// Named scalar results: `frequency_K` is ω_K in rad/s, `frequency_star_K` the
-/// nondimensional ω*_K (K = 1, 2, …); `strong_beta_cr` and `strong_beta_star_cr` are β
-/// and β* of the first strong coalescence (`first_strong`), beside β_cr where a weak one
-/// comes first (the seed's curves follow the strong ones).
-pub const QUANTITIES: [&str; 7] = [
+/// nondimensional ω*_K (K = 1, 2, …); `beta_g`, `beta_star_g`, `lambda_g` where the
+/// required damping reaches `flutter.structural_damping_g`; `undamped_beta_cr`.
+pub const QUANTITIES: [&str; 9] = [
     "beta_cr",
     "beta_star_cr",
     "lambda_cr",
     "omega_cr_rad_s",
     "omega_star_cr",
-    "strong_beta_cr",
-    "strong_beta_star_cr",
+    "beta_g",
+    "beta_star_g",
+    "lambda_g",
+    "undamped_beta_cr",
 ];
 
 /// Whether `name` is a result quantity: one of [`QUANTITIES`], `frequency_K` or `frequency_star_K`.

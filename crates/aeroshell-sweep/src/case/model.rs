@@ -15,8 +15,7 @@ pub struct MeshSpec {
     /// Elements along α2 (around the strip or circumference for shells of revolution).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ny: Option<u32>,
-    /// Mesh-convergence check (weak coalescences checked, strong ones confirmed: see
-    /// `crate::solve`): absent, on
+    /// Mesh-convergence check of β_g (see `crate::solve`): absent, on
     /// where the mesh is the default one (a strip is refined along its generator);
     /// `true` also from a given mesh; `false` never.
     #[serde(default, skip_serializing_if = "Option::is_none")]

@@ -5,7 +5,7 @@ use crate::record::PointRecord;
 use crate::run::RunOutput;
 
 /// Result columns after the swept keys.
-const COLUMNS: [&str; 27] = [
+const COLUMNS: [&str; 34] = [
     "status",
     "beta_cr",
     "omega_cr_rad_s",
@@ -13,7 +13,14 @@ const COLUMNS: [&str; 27] = [
     "lambda_cr",
     "omega_star_cr",
     "coalescing_modes",
-    "strength",
+    "structural_damping_g",
+    "beta_g",
+    "beta_star_g",
+    "lambda_g",
+    "omega_g_rad_s",
+    "undamped_beta_cr",
+    "peak_g_of_humps",
+    "warnings",
     "damped_beta",
     "damped_omega",
     "damped_mu",
@@ -66,7 +73,17 @@ fn row(p: &PointRecord) -> Vec<String> {
         opt(p.lambda_cr),
         opt(p.omega_star_cr),
         list(p.coalescing_modes.as_ref().map(|m| &m[..])),
-        opt(p.strength),
+        opt(p.structural_damping_g),
+        opt(p.beta_g),
+        opt(p.beta_star_g),
+        opt(p.lambda_g),
+        opt(p.omega_g_rad_s),
+        opt(p.undamped_beta_cr),
+        opt(p
+            .humps
+            .as_ref()
+            .and_then(|h| h.iter().filter_map(|c| c.peak_g).reduce(f64::max))),
+        p.warnings.join("; "),
         opt(d.and_then(|d| d.beta)),
         opt(d.and_then(|d| d.omega)),
         opt(d.and_then(|d| d.mu)),

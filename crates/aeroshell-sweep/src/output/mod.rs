@@ -11,7 +11,7 @@ mod vtu;
 pub use csv::to_csv;
 pub use json::to_json;
 pub use partial::PARTIAL_FILE;
-pub use svg::{coalescence_svg, curve_svgs};
+pub use svg::{coalescence_svg, curve_svgs, vg_svgs};
 pub use vtu::to_vtu;
 
 use crate::detail::PointDetail;
@@ -69,6 +69,28 @@ pub fn write_outputs(
     for (path, bytes) in files {
         write_atomic(&path, &bytes)?;
         written.push(path);
+    }
+    Ok(written)
+}
+
+/// V-g data for the points with details (the first point, the critical points of
+/// `minimize`; every point of a small sweep): their loci go into `results.json`
+/// (`loci`), and with `plots` their V-g and V-f plots are written into `dir`. Returns
+/// the files written.
+pub fn write_vg(out: &mut RunOutput, dir: &Path, plots: bool) -> io::Result<Vec<PathBuf>> {
+    let mut written = Vec::new();
+    for d in &out.details {
+        let Some(p) = out.points.iter_mut().find(|p| p.index == d.index) else {
+            continue;
+        };
+        p.loci = Some(crate::record::LociRecord::new(&d.loci, &d.scales));
+        if plots {
+            for (name, svg) in vg_svgs(d, p)? {
+                let path = dir.join(name);
+                write_atomic(&path, svg.as_bytes())?;
+                written.push(path);
+            }
+        }
     }
     Ok(written)
 }

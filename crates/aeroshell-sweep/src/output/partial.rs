@@ -11,7 +11,7 @@
 //! seen half written.
 
 use crate::record::{
-    BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, MeshStepRecord,
+    BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, LociRecord, MeshStepRecord,
     ModeCountRecord, Params, PointRecord,
 };
 use serde::de::{self, Deserializer, Visitor};
@@ -226,7 +226,8 @@ struct CoalescenceLine {
     beta_star_onset: Exact,
     beta_end: Option<Exact>,
     omega: Exact,
-    strength: Exact,
+    peak_g: Option<Exact>,
+    beta_peak: Exact,
 }
 
 impl From<CoalescenceLine> for CoalescenceRecord {
@@ -237,7 +238,8 @@ impl From<CoalescenceLine> for CoalescenceRecord {
             beta_star_onset: c.beta_star_onset.0,
             beta_end: opt(c.beta_end),
             omega: c.omega.0,
-            strength: c.strength.0,
+            peak_g: opt(c.peak_g),
+            beta_peak: c.beta_peak.0,
         }
     }
 }
@@ -249,6 +251,7 @@ struct DampedLine {
     omega: Option<Exact>,
     mu: Option<Exact>,
     beta_eq16: Option<Exact>,
+    beta_g: Option<Exact>,
 }
 
 #[derive(Deserialize)]
@@ -263,12 +266,14 @@ struct DivergenceLine {
 struct MeshStepLine {
     nx: usize,
     ny: usize,
+    beta_g: Option<Exact>,
     beta_cr: Option<Exact>,
 }
 
 #[derive(Deserialize)]
 struct ModeCountLine {
     modes: usize,
+    beta_g: Option<Exact>,
     beta_cr: Option<Exact>,
 }
 
@@ -287,14 +292,20 @@ struct RecordLine {
     status: String,
     frequencies_rad_s: Option<Vec<Exact>>,
     frequency_star: Option<Vec<Exact>>,
+    structural_damping_g: Option<Exact>,
     beta_cr: Option<Exact>,
     omega_cr_rad_s: Option<Exact>,
     coalescing_modes: Option<[usize; 2]>,
     beta_star_cr: Option<Exact>,
     lambda_cr: Option<Exact>,
     omega_star_cr: Option<Exact>,
-    strength: Option<Exact>,
-    first_strong: Option<CoalescenceLine>,
+    beta_g: Option<Exact>,
+    beta_star_g: Option<Exact>,
+    lambda_g: Option<Exact>,
+    omega_g_rad_s: Option<Exact>,
+    undamped_beta_cr: Option<Exact>,
+    humps: Option<Vec<CoalescenceLine>>,
+    warnings: Vec<String>,
     coalescences: Option<Vec<CoalescenceLine>>,
     divergence: Option<DivergenceLine>,
     damped: Option<DampedLine>,
@@ -313,6 +324,35 @@ struct RecordLine {
     dropped_modes: Option<Vec<usize>>,
     other_harmonic_modes: Option<Vec<usize>>,
     dofs: Option<usize>,
+    #[serde(default)]
+    loci: Option<LociLine>,
+}
+
+#[derive(Deserialize)]
+struct LociLine {
+    beta: Vec<Exact>,
+    beta_star: Vec<Exact>,
+    frequency: Vec<Vec<Exact>>,
+    g: Vec<Vec<Option<Exact>>>,
+}
+
+impl From<LociLine> for LociRecord {
+    fn from(l: LociLine) -> Self {
+        let rows = |m: Vec<Vec<Exact>>| {
+            m.into_iter()
+                .map(|r| list(Some(r)).unwrap_or_default())
+                .collect()
+        };
+        Self {
+            beta: list(Some(l.beta)).unwrap_or_default(),
+            beta_star: list(Some(l.beta_star)).unwrap_or_default(),
+            frequency: rows(l.frequency),
+            g: l.g
+                .into_iter()
+                .map(|r| r.into_iter().map(opt).collect())
+                .collect(),
+        }
+    }
 }
 
 impl RecordLine {
@@ -330,8 +370,14 @@ impl RecordLine {
             beta_star_cr: opt(self.beta_star_cr),
             lambda_cr: opt(self.lambda_cr),
             omega_star_cr: opt(self.omega_star_cr),
-            strength: opt(self.strength),
-            first_strong: self.first_strong.map(Into::into),
+            structural_damping_g: opt(self.structural_damping_g),
+            beta_g: opt(self.beta_g),
+            beta_star_g: opt(self.beta_star_g),
+            lambda_g: opt(self.lambda_g),
+            omega_g_rad_s: opt(self.omega_g_rad_s),
+            undamped_beta_cr: opt(self.undamped_beta_cr),
+            humps: self.humps.map(|v| v.into_iter().map(Into::into).collect()),
+            warnings: self.warnings,
             coalescences: self
                 .coalescences
                 .map(|v| v.into_iter().map(Into::into).collect()),
@@ -347,6 +393,7 @@ impl RecordLine {
                 omega: opt(d.omega),
                 mu: opt(d.mu),
                 beta_eq16: opt(d.beta_eq16),
+                beta_g: opt(d.beta_g),
             }),
             modes_used: self.modes_used,
             mode_count_converged: self.mode_count_converged,
@@ -354,6 +401,7 @@ impl RecordLine {
                 v.into_iter()
                     .map(|m| ModeCountRecord {
                         modes: m.modes,
+                        beta_g: opt(m.beta_g),
                         beta_cr: opt(m.beta_cr),
                     })
                     .collect()
@@ -364,6 +412,7 @@ impl RecordLine {
                     .map(|m| MeshStepRecord {
                         nx: m.nx,
                         ny: m.ny,
+                        beta_g: opt(m.beta_g),
                         beta_cr: opt(m.beta_cr),
                     })
                     .collect()
@@ -383,6 +432,7 @@ impl RecordLine {
             dropped_modes: self.dropped_modes,
             other_harmonic_modes: self.other_harmonic_modes,
             dofs: self.dofs,
+            loci: self.loci.map(Into::into),
         }
     }
 }
@@ -417,15 +467,22 @@ mod tests {
             beta_star_cr: Some(5.0e-324),
             lambda_cr: Some(f64::MAX),
             omega_star_cr: Some(0.7),
-            strength: Some(1.0),
-            first_strong: Some(CoalescenceRecord {
+            structural_damping_g: Some(0.01),
+            beta_g: Some(1.25),
+            beta_star_g: Some(2.5e-7),
+            lambda_g: None,
+            omega_g_rad_s: Some(3.0),
+            undamped_beta_cr: Some(1.0),
+            humps: Some(vec![CoalescenceRecord {
                 modes: [1, 2],
                 beta_onset: 1.1,
                 beta_star_onset: 2.2,
                 beta_end: None,
                 omega: 3.3,
-                strength: 4.4,
-            }),
+                peak_g: Some(4.4e-3),
+                beta_peak: 1.15,
+            }]),
+            warnings: vec!["a \"quoted\" warning".into()],
             coalescences: Some(vec![]),
             divergence: Some(DivergenceRecord {
                 mode: 1,
@@ -439,17 +496,20 @@ mod tests {
                 omega: Some(2.5),
                 mu: Some(1e-9),
                 beta_eq16: None,
+                beta_g: Some(0.25),
             }),
             modes_used: Some(12),
             mode_count_converged: Some(true),
             mode_count_history: Some(vec![ModeCountRecord {
                 modes: 12,
+                beta_g: Some(0.11),
                 beta_cr: Some(0.1),
             }]),
             mesh_converged: Some(false),
             mesh_history: Some(vec![MeshStepRecord {
                 nx: 8,
                 ny: 8,
+                beta_g: Some(0.7),
                 beta_cr: Some(2.0 / 3.0),
             }]),
             circumferential_purity: Some(0.9987654321),
@@ -467,6 +527,12 @@ mod tests {
             dropped_modes: Some(vec![1]),
             other_harmonic_modes: Some(vec![]),
             dofs: Some(300),
+            loci: Some(LociRecord {
+                beta: vec![0.0, 1.0],
+                beta_star: vec![0.0, 2.0],
+                frequency: vec![vec![1.0, 1.5]],
+                g: vec![vec![Some(0.0), None]],
+            }),
         }
     }
 
@@ -489,10 +555,10 @@ mod tests {
     #[test]
     fn records_with_non_finite_numbers_are_not_kept() {
         let mut r = record();
-        r.strength = Some(f64::NAN);
+        r.beta_g = Some(f64::NAN);
         assert_eq!(record_line(&r), None);
         let mut r = record();
-        r.first_strong.as_mut().unwrap().omega = f64::INFINITY;
+        r.humps.as_mut().unwrap()[0].omega = f64::INFINITY;
         assert_eq!(record_line(&r), None);
     }
 

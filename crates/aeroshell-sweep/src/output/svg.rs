@@ -26,6 +26,8 @@ struct Chart<'a> {
     marks: &'a [(f64, f64)],
     /// A dashed vertical line (e.g. at β*_cr).
     vline: Option<f64>,
+    /// A dashed horizontal line (e.g. at the structural damping g).
+    hline: Option<f64>,
     /// Draw the points of each curve.
     points: bool,
 }
@@ -52,7 +54,7 @@ fn draw(c: &Chart, name: &str) -> io::Result<String> {
     let fail = |e: &dyn std::fmt::Display| io::Error::other(format!("cannot draw {name}: {e}"));
     let all = || c.curves.iter().flat_map(|(_, p)| p.iter()).chain(c.marks);
     let (x0, x1) = range(all().map(|p| p.0).chain(c.vline));
-    let (y0, y1) = range(all().map(|p| p.1));
+    let (y0, y1) = range(all().map(|p| p.1).chain(c.hline));
     let mut buf = String::new();
     {
         let root = SVGBackend::with_string(&mut buf, (800, 520)).into_drawing_area();
@@ -100,6 +102,16 @@ fn draw(c: &Chart, name: &str) -> io::Result<String> {
                     6,
                     4,
                     BLACK.stroke_width(1),
+                ))
+                .map_err(|e| fail(&e))?;
+        }
+        if let Some(y) = c.hline {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(x0, y), (x1, y)],
+                    6,
+                    4,
+                    RED.stroke_width(1),
                 ))
                 .map_err(|e| fail(&e))?;
         }
@@ -158,34 +170,27 @@ pub fn curve_svgs(out: &RunOutput) -> io::Result<Vec<(String, String)>> {
             .collect()
     };
     let mut beta = curve(&|p| p.beta_star_cr);
-    let mut omega = curve(&|p| p.omega_star_cr);
+    let omega = curve(&|p| p.omega_star_cr);
     let minima: Vec<(f64, f64)> = beta
         .iter()
         .filter_map(|(_, p)| p.iter().copied().min_by(|a, b| a.1.total_cmp(&b.1)))
         .collect();
-    // A one-key sweep also draws the first strong coalescence where a weaker one comes
-    // first somewhere (the seed's curves follow the strong ones: README, Fig. 1).
+    // A one-key sweep also draws β*_g, where the branch reaches the structural damping g,
+    // beside its onset β*_cr.
     if let [(label, _)] = &groups[..]
         && label.is_empty()
     {
-        let strong_beta = curve(&|p| p.first_strong.as_ref().map(|c| c.beta_star_onset));
-        let strong_omega = curve(&|p| {
-            let c = p.first_strong.as_ref()?;
-            Some(c.omega * p.omega_star_cr? / p.omega_cr_rad_s?)
-        });
-        let differs = out.points.iter().any(|p| {
-            p.first_strong
-                .as_ref()
-                .is_some_and(|c| Some(c.beta_star_onset) != p.beta_star_cr)
-        });
+        let beta_g = curve(&|p| p.beta_star_g);
+        let differs = out
+            .points
+            .iter()
+            .any(|p| p.beta_star_g.is_some() && p.beta_star_g != p.beta_star_cr);
         if differs {
-            for (main, strong) in [(&mut beta, strong_beta), (&mut omega, strong_omega)] {
-                main[0].0 = "first coalescence (β_cr)".into();
-                main.push((
-                    "first strong coalescence (strength ≥ 0.01)".into(),
-                    strong.into_iter().next().map(|c| c.1).unwrap_or_default(),
-                ));
-            }
+            beta[0].0 = "onset (β*_cr)".into();
+            beta.push((
+                "required damping reaches g (β*_g)".into(),
+                beta_g.into_iter().next().map(|c| c.1).unwrap_or_default(),
+            ));
         }
     }
     let mut files = Vec::new();
@@ -212,6 +217,7 @@ pub fn curve_svgs(out: &RunOutput) -> io::Result<Vec<(String, String)>> {
             curves,
             marks,
             vline: None,
+            hline: None,
             points: true,
         };
         files.push((name.to_string(), draw(&c, name)?));
@@ -246,7 +252,73 @@ pub fn coalescence_svg(d: &PointDetail) -> io::Result<String> {
         curves: &curves,
         marks: &[],
         vline: d.beta_cr.map(|b| d.scales.beta_star(b)),
+        hline: None,
         points: false,
     };
     draw(&c, &format!("coalescence_{}.svg", d.index))
+}
+
+/// The V-g and V-f plots of one point (`vg_<index>.svg`, `vf_<index>.svg`): the required
+/// damping g and the frequency of the lowest branches (and of the coalescing pair)
+/// against β*, with the structural damping g (red) and β*_g (dashed) drawn. g is shown
+/// up to 4 × the structural g (0.05 at g = 0), where the branch has long fluttered.
+pub fn vg_svgs(d: &PointDetail, p: &PointRecord) -> io::Result<Vec<(String, String)>> {
+    let x: Vec<f64> = d.loci.beta.iter().map(|&b| d.scales.beta_star(b)).collect();
+    let pair = d.coalescing_modes.unwrap_or([1, 1]);
+    let g = p.structural_damping_g.unwrap_or(0.0);
+    let top = if g > 0.0 { 4.0 * g } else { 0.05 };
+    let shown = |k: usize| k < BRANCHES || pair.contains(&(k + 1));
+    let branches = |data: &[Vec<f64>], clip: f64| -> Vec<Curve> {
+        data.iter()
+            .enumerate()
+            .filter(|(k, _)| shown(*k))
+            .map(|(k, f)| {
+                let pts = x
+                    .iter()
+                    .copied()
+                    .zip(f.iter().copied())
+                    .filter(|(_, y)| y.is_finite() && *y <= clip)
+                    .collect();
+                (format!("branch {}", k + 1), pts)
+            })
+            .collect()
+    };
+    let damping = branches(&d.loci.damping, top);
+    let frequency = branches(&d.loci.frequency, f64::INFINITY);
+    let beta_g = p.beta_star_g;
+    let modes = match d.coalescing_modes {
+        Some([i, j]) => format!(", modes {i}-{j}"),
+        None => String::new(),
+    };
+    let mut files = Vec::new();
+    for (name, title, y_desc, curves, hline) in [
+        (
+            format!("vg_{}.svg", d.index),
+            format!("V-g: required damping, point {}{modes}", d.index),
+            "required damping g = |Im λ| / Re λ",
+            &damping,
+            Some(g),
+        ),
+        (
+            format!("vf_{}.svg", d.index),
+            format!("V-f: frequency, point {}{modes}", d.index),
+            "frequency Re √λ (rad/s)",
+            &frequency,
+            None,
+        ),
+    ] {
+        let c = Chart {
+            title: &title,
+            x_desc: "β* = β a³/(E₂h³)",
+            y_desc,
+            curves,
+            marks: &[],
+            vline: beta_g,
+            hline,
+            points: false,
+        };
+        let svg = draw(&c, &name)?;
+        files.push((name, svg));
+    }
+    Ok(files)
 }

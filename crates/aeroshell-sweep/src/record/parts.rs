@@ -19,8 +19,11 @@ pub struct CoalescenceRecord {
     pub beta_end: Option<f64>,
     /// Frequency at onset, rad/s.
     pub omega: f64,
-    /// Growth rate / frequency just past onset (small: a weak "hump" coalescence).
-    pub strength: f64,
+    /// Largest required damping g of the pair over the interval (up to `beta_searched`
+    /// when it does not close); null where it is unbounded (the pair reached Re λ ≤ 0).
+    pub peak_g: Option<f64>,
+    /// β of that peak.
+    pub beta_peak: f64,
 }
 
 /// The pair as 1-based modes of the flutter basis, ascending.
@@ -37,7 +40,8 @@ impl CoalescenceRecord {
             beta_star_onset: s.beta_star(c.beta_onset),
             beta_end: c.beta_end,
             omega: c.omega,
-            strength: c.strength,
+            peak_g: c.peak_g.is_finite().then_some(c.peak_g),
+            beta_peak: c.beta_peak,
         }
     }
 }
@@ -55,6 +59,9 @@ pub struct DampedRecord {
     pub mu: Option<f64>,
     /// The seed's eq. 16 estimate of the same boundary.
     pub beta_eq16: Option<f64>,
+    /// First β at which a root's required damping 2 Re s / |Im s| reaches
+    /// `structural_damping_g` (= `beta` at g = 0).
+    pub beta_g: Option<f64>,
 }
 
 impl DampedRecord {
@@ -65,6 +72,7 @@ impl DampedRecord {
             omega: d.omega,
             mu: d.mu,
             beta_eq16: d.beta_eq16,
+            beta_g: d.beta_g,
         }
     }
 }
@@ -100,6 +108,8 @@ pub struct MeshStepRecord {
     pub nx: usize,
     /// Elements along α2.
     pub ny: usize,
+    /// β_g on it (the check judges it).
+    pub beta_g: Option<f64>,
     /// β_cr on it.
     pub beta_cr: Option<f64>,
 }
@@ -109,8 +119,41 @@ pub struct MeshStepRecord {
 pub struct ModeCountRecord {
     /// Modes kept.
     pub modes: usize,
+    /// β_g found with them (the loop converges on it).
+    pub beta_g: Option<f64>,
     /// β_cr found with them.
     pub beta_cr: Option<f64>,
+}
+
+/// V-g and V-f data: at each β of the march, each tracked branch's frequency (rad/s) and
+/// required damping g (0 on a real branch).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LociRecord {
+    /// β of each sample.
+    pub beta: Vec<f64>,
+    /// β* of each sample.
+    pub beta_star: Vec<f64>,
+    /// frequency[branch][sample], rad/s (branch i starts at mode i + 1).
+    pub frequency: Vec<Vec<f64>>,
+    /// g[branch][sample]; null where a complex root has Re λ ≤ 0 (no damping makes it
+    /// harmonic).
+    pub g: Vec<Vec<Option<f64>>>,
+}
+
+impl LociRecord {
+    /// The record of `loci`.
+    pub fn new(loci: &aeroshell::flutter::Loci, s: &Scales) -> Self {
+        Self {
+            beta: loci.beta.clone(),
+            beta_star: loci.beta.iter().map(|&b| s.beta_star(b)).collect(),
+            frequency: loci.frequency.clone(),
+            g: loci
+                .damping
+                .iter()
+                .map(|b| b.iter().map(|&g| g.is_finite().then_some(g)).collect())
+                .collect(),
+        }
+    }
 }
 
 /// Edge conditions as applied, by edge; on shells of revolution y0, y1 are `symmetry`

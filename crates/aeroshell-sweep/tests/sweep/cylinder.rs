@@ -62,12 +62,13 @@ fn a_failing_point_reports_its_error_and_the_sweep_goes_on() {
     assert_eq!(good.boundary.y1, "periodic");
 }
 
-/// The mesh check on a strip (along the generator): a simply supported 20° aluminium
-/// cone at n = 3 has a weak β_cr (modes 20–21, strength 2.6e-4) 45 % low on the default
-/// 20 × 4 strip, which made n = 3 the false minimum of its n-scan; refined, it settles
-/// within 0.5 % of a 90 × 10 strip.
+/// A hump is not chased: a simply supported 20° aluminium cone at n = 3 has a weak pair
+/// (modes 20–21, growth 2.6e-4 of its frequency past onset) that opens 45 % below the
+/// boundary on the default 20 × 4 strip and moves with the mesh; at the default g = 0.01
+/// it is a hump, and β_g, checked around the circumference (the pair's modes are not pure
+/// harmonics of 3 on the default strip), is within 0.5 % of a 90 × 10 strip's.
 #[test]
-fn a_weak_strip_coalescence_is_checked_along_the_generator() {
+fn a_strip_hump_is_not_chased() {
     let cone = |mesh: &str| {
         format!(
             r#"
@@ -100,24 +101,29 @@ n = 3
     let checked = run(cone(""));
     let history = checked.mesh_history.clone().unwrap();
     assert_eq!((history[0].nx, history[0].ny), (20, 4), "{history:?}");
-    // Along the generator at every step; around it too, as the modes of the weak pair
-    // are not pure harmonics of 3 on the default strip (share < 0.99999).
-    assert!(history.windows(2).all(|w| w[1].nx > w[0].nx), "{history:?}");
     assert_eq!(checked.mesh_converged, Some(true), "{history:?}");
-    let default = history[0].beta_cr.unwrap();
+    let plain = run(cone("[mesh]\nconverge = false\n"));
+    let humps = plain.humps.as_ref().unwrap();
+    assert!(
+        humps.iter().all(|h| h.peak_g.unwrap() < 0.01) && !humps.is_empty(),
+        "{humps:?}"
+    );
+    assert!(
+        humps[0].beta_onset < 0.7 * plain.beta_g.unwrap(),
+        "{humps:?}"
+    );
     let fine = run(cone("[mesh]\nnx = 90\nny = 10\n"));
     assert_eq!(fine.mesh_history, None);
-    let (b, f) = (checked.beta_cr.unwrap(), fine.beta_cr.unwrap());
+    let (b, f) = (checked.beta_g.unwrap(), fine.beta_g.unwrap());
     assert!((b / f - 1.0).abs() <= 5e-3, "{b} vs {f}");
-    assert!(default < 0.7 * f, "{default} vs {f}");
 }
 
 /// The mesh check in the circumferential mesh: a 60° [0/90/0] T300 cone (clamped small
 /// end, simply supported large end) at n = 2 has a strong β_cr (modes 3–4, 0.022) that
 /// the generator check would leave, but on the default 2-element quarter strip a 14-wave
 /// mode near-degenerate with the 2-wave mode 2 leaks into it (harmonic-2 share 0.985,
-/// frequencies right to 5 digits): β_cr 3 % low. The check refines ny (4, 6, 10) and
-/// settles within 0.5 % of a 16-element strip (8 elements on the quarter wave) with
+/// frequencies right to 5 digits): β_cr 3 % low. The check refines ny (4, 6, 10) with nx
+/// and settles within 0.5 % of a 16-element strip (8 elements on the quarter wave) with
 /// 40 elements along the generator; the cyclic strip (no symmetry imposed, every
 /// harmonic of 2 on one full wave) agrees.
 #[test]
@@ -134,7 +140,8 @@ fn an_aliased_strip_mode_is_checked_around_the_circumference() {
     let checked = run(cone(""));
     let history = checked.mesh_history.clone().unwrap();
     let meshes: Vec<_> = history.iter().map(|s| (s.nx, s.ny)).collect();
-    assert_eq!(meshes, [(20, 4), (20, 6), (20, 10)], "{history:?}");
+    // Refined along the generator (every point is confirmed there) and around it.
+    assert_eq!(meshes, [(20, 4), (30, 6), (45, 10)], "{history:?}");
     assert_eq!(checked.mesh_converged, Some(true), "{history:?}");
     assert!(
         checked.circumferential_purity.unwrap() > 0.9999,
@@ -157,14 +164,11 @@ fn an_aliased_strip_mode_is_checked_around_the_circumference() {
     assert!(default < 0.98 * f, "{default} vs {f}");
 }
 
-/// A point whose mode-count loop does not converge is checked as a weak one: a simply
-/// supported 15° [0/90/0] T300 cone at n = 5 has on the default strip a strong pair
-/// (modes 6–8) at 100 modes, its loop unconverged, 8 % above the Ritz solution along
-/// the generator (2.3817e7, `shells::` reference of the core crate); on finer meshes a
-/// weak pair opens first with a converged loop, and the check settles within 0.5 % of
-/// a 90 × 12 strip (and so of Ritz).
+/// A simply supported 15° [0/90/0] T300 cone at n = 5: on every mesh a weak pair opens
+/// below the boundary (a hump at g = 0.01); β_g, confirmed on a finer strip, is within
+/// 0.5 % of a 90 × 12 strip's on the default mesh already.
 #[test]
-fn an_unconverged_mode_count_is_checked_on_finer_meshes() {
+fn a_cone_with_a_hump_converges_on_beta_g() {
     let cone = |extra: &str| t300_cone(15.0, "edges = \"simply_supported\"", 5, extra);
     let run = |src: String| first_point(&src);
     let checked = run(cone(""));
@@ -174,8 +178,8 @@ fn an_unconverged_mode_count_is_checked_on_finer_meshes() {
     assert_eq!(checked.mode_count_converged, Some(true), "{checked:?}");
     let fine = run(cone("[mesh]\nnx = 90\nny = 12\n"));
     assert_eq!(fine.mesh_history, None);
-    let (b, f) = (checked.beta_cr.unwrap(), fine.beta_cr.unwrap());
+    let (b, f) = (checked.beta_g.unwrap(), fine.beta_g.unwrap());
     assert!((b / f - 1.0).abs() <= 5e-3, "{b} vs {f}");
-    let default = history[0].beta_cr.unwrap();
-    assert!(default > 1.05 * f, "{default} vs {f}");
+    let default = history[0].beta_g.unwrap();
+    assert!((default / f - 1.0).abs() <= 5e-3, "{default} vs {f}");
 }

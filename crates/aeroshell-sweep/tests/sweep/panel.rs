@@ -4,8 +4,9 @@
 
 use super::support::first_point;
 use aeroshell_reference::Wall;
+use aeroshell_reference::required_damping::{GBoundary, curved_required_damping};
 use aeroshell_reference::ritz_panel::PanelGeom;
-use aeroshell_reference::ritz_plate::{curved_flutter_at_least, curved_frequencies};
+use aeroshell_reference::ritz_plate::curved_frequencies;
 use aeroshell_sweep::{Case, PointRecord, RunOptions, run_case};
 
 /// Clamped AS4/3501-6 panels a = b = 10, R = 200, h = 0.01 (the case files' data): the
@@ -35,19 +36,25 @@ fn table5_cases_match_the_curved_ritz() {
             PanelGeom::cylindrical(10.0, 10.0, 200.0)
         };
         let rf = curved_frequencies(&wall, &g, true, 18, 4);
-        let c =
-            curved_flutter_at_least(&wall, &g, true, 18, 0.0, Some(90), 1e-4, 2.0 / 3.0).unwrap();
-        let beta = p.beta_cr.unwrap();
-        let err = beta / c.beta - 1.0;
+        let c = reference(&wall, &g, 0.0, &p);
+        let beta = p.beta_g.unwrap();
+        let err = beta / c.beta_g - 1.0;
+        let err_cr = p.beta_cr.unwrap() / c.beta_cr() - 1.0;
         println!(
-            "{file}: {}, Ritz {:.6e} {:?}: {:+.3} %",
+            "{file}: {}, Ritz beta_g {:.6e}: {:+.3} %, onset {:.6e}: {:+.3} %",
             describe(&p),
-            c.beta,
-            c.pair,
-            100.0 * err
+            c.beta_g,
+            100.0 * err,
+            c.beta_cr(),
+            100.0 * err_cr
         );
-        assert!(err.abs() < 5e-3, "{file}: {beta} against {}", c.beta);
-        assert_eq!(p.coalescing_modes, Some([c.pair.0 + 1, c.pair.1 + 1]));
+        assert!(err.abs() < 5e-3, "{file}: {beta} against {}", c.beta_g);
+        assert!(
+            err_cr.abs() < 5e-3,
+            "{file}: {:?} against {}",
+            p.beta_cr,
+            c.beta_cr()
+        );
         let fe = p.frequencies_rad_s.as_ref().unwrap();
         for (f, r) in fe.iter().zip(&rf) {
             assert!((f / r - 1.0).abs() < 1e-3, "{file}: {fe:?} against {rf:?}");
@@ -58,13 +65,9 @@ fn table5_cases_match_the_curved_ritz() {
 /// The seed's flow-angle panels (`cases/fig18_*`, `cases/fig19_*`: clamped AS4/3501-6,
 /// a = b = 10, R = 200, h = 0.01, ψ = 0, 30, 45, 60, 90°) through the case runner against
 /// the curved Ritz at each angle (18 functions, 90 modes, as above; no symmetry split
-/// off the axes), within 0.5 % — of its first coalescence of strength ≥ 1e-4, or, where
-/// that one's strength is within 10 % of the threshold, of the first one of strength
-/// ≥ 1.1e-4 (β_cr jumps there). The spherical panel's reference is the shallow one.
-/// Observed: Fig. 18 −0.12, −0.11, −0.11, −0.12, −0.12 % (ψ = 0 … 90°; pair 20–21 at
-/// ψ ≥ 30°, strength ≈ 1.1e-4), Fig. 19 −0.10, −0.20, −0.21, −0.10, −0.10 %. Before the
-/// mode-count loop verified its agreements on twice the modes, Fig. 19 at ψ = 30° was
-/// +41 % (agreed at 27 modes, trusting 18, on modes 3–4; pair 21–22 comes first).
+/// off the axes), β_g and its onset within 0.5 % of the Ritz's own required-damping
+/// march (`aeroshell_reference::required_damping`) at the case's g. The spherical
+/// panel's reference is the shallow one.
 #[test]
 fn flow_angle_cases_match_the_curved_ritz() {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../cases");
@@ -84,33 +87,41 @@ fn flow_angle_cases_match_the_curved_ritz() {
         };
         for p in &out.points {
             let psi = p.params.get("flow_angle_deg").unwrap();
-            let ritz = |min: f64| {
-                curved_flutter_at_least(&wall, &g, true, 18, psi, Some(90), min, 2.0 / 3.0).unwrap()
-            };
-            let (c, above) = (ritz(1e-4), ritz(1.1e-4));
-            let beta = p.beta_cr.unwrap();
-            let err = |r: f64| beta / r - 1.0;
+            let c = reference(&wall, &g, psi, p);
+            let beta = p.beta_g.unwrap();
+            let err = beta / c.beta_g - 1.0;
             println!(
-                "{file} ψ = {psi}: {}, Ritz {:.6e} {:?}: {:+.3} %; at 1.1 × min_strength {:.6e} {:?}: {:+.3} %",
+                "{file} ψ = {psi}: {}, Ritz beta_g {:.6e}: {:+.3} %",
                 describe(p),
-                c.beta,
-                c.pair,
-                100.0 * err(c.beta),
-                above.beta,
-                above.pair,
-                100.0 * err(above.beta)
+                c.beta_g,
+                100.0 * err
             );
-            // Where the Ritz's first coalescence sits at the strength threshold (ψ = 30° of
-            // Fig. 18: pair 19–20 at 0.0273, strength 1.08e-4), β_cr has no well-defined
-            // value: the FE must then give one of the two neighbouring answers.
             assert!(
-                err(c.beta).abs() < 5e-3 || err(above.beta).abs() < 5e-3,
-                "{file} ψ = {psi}: {beta} against {} ({} above the threshold)",
-                c.beta,
-                above.beta
+                err.abs() < 5e-3,
+                "{file} ψ = {psi}: {beta} against {}",
+                c.beta_g
             );
         }
     }
+}
+
+/// The curved Ritz's required-damping boundary (18 functions, lowest 90 modes, the core's
+/// trusted 2/3) at point `p`'s structural g, scanned to 2 × its β_g in 2000 samples.
+fn reference(wall: &Wall, g: &PanelGeom, psi: f64, p: &PointRecord) -> GBoundary {
+    let (beta, damping) = (p.beta_g.unwrap(), p.structural_damping_g.unwrap());
+    curved_required_damping(
+        wall,
+        g,
+        true,
+        18,
+        psi,
+        Some(90),
+        2.0 / 3.0,
+        damping,
+        2.0 * beta,
+        2000,
+    )
+    .expect("a reference boundary")
 }
 
 /// β_cr of point `p` with its pair, final mesh and mesh verdict.

@@ -83,12 +83,12 @@ fn flow_angle_sweep_runs_in_order_and_writes_results() {
     }
 }
 
-/// Where a weak coalescence comes first (the clamped [0] plate of the seed's Fig. 1: modes
-/// 3–4 at β* ≈ 104, the strong onset at ≈ 288), the β*_cr and ω*_cr plots of a one-key
-/// sweep draw the first strong coalescence beside β_cr; where they coincide (the plate
-/// flow sweep) they do not.
+/// The β*_cr plot of a one-key sweep draws β*_g beside the onset β*_cr where they differ
+/// (the clamped [0] plate of the seed's Fig. 1 at the default g = 0.01: its hump of modes
+/// 3–4 at β* ≈ 104 is passed, β_cr is the strong onset at ≈ 288, β_g just above it); at
+/// g = 0 β_g is the first onset and the plot has one curve.
 #[test]
-fn curve_plots_add_the_first_strong_coalescence_where_it_differs() {
+fn curve_plots_add_beta_g_where_it_differs() {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../cases/fig01_unidirectional_theta_clamped.toml"
@@ -104,27 +104,31 @@ fn curve_plots_add_the_first_strong_coalescence_where_it_differs() {
         .join("\n");
     let out = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();
     let p = &out.points[0];
-    let strong = p.first_strong.as_ref().unwrap();
+    let hump = &p.humps.as_ref().unwrap()[0];
+    assert_eq!(hump.modes, [3, 4], "{p:?}");
+    assert!(hump.peak_g.unwrap() < 0.01);
     assert!(
-        strong.beta_star_onset > 2.0 * p.beta_star_cr.unwrap(),
+        p.beta_star_cr.unwrap() > 2.0 * hump.beta_star_onset,
         "{p:?}"
     );
-    let dir = scratch("plate-strong-curve");
-    write_outputs(&out, &dir, true, false).unwrap();
-    for name in ["beta_star_cr.svg", "omega_star_cr.svg"] {
-        let svg = std::fs::read_to_string(dir.join(name)).unwrap();
-        assert!(svg.contains("first strong coalescence"), "{name}");
-    }
-
-    let out = run_case(
-        &Case::from_toml_str(&plate_flow_sweep()).unwrap(),
-        &RunOptions::default(),
-    )
-    .unwrap();
-    let dir = scratch("plate-no-strong-curve");
+    assert!(p.beta_star_g.unwrap() > p.beta_star_cr.unwrap());
+    let dir = scratch("plate-beta-g-curve");
     write_outputs(&out, &dir, true, false).unwrap();
     let svg = std::fs::read_to_string(dir.join("beta_star_cr.svg")).unwrap();
-    assert!(!svg.contains("first strong coalescence"));
+    assert!(svg.contains("required damping reaches g"));
+
+    let src = format!("{src}\n[flutter]\nstructural_damping_g = 0.0\n");
+    let out = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();
+    let p = &out.points[0];
+    assert_eq!(p.beta_star_g, p.beta_star_cr);
+    assert!(
+        p.beta_star_cr.unwrap() < 1.1 * hump.beta_star_onset,
+        "{p:?}"
+    );
+    let dir = scratch("plate-no-beta-g-curve");
+    write_outputs(&out, &dir, true, false).unwrap();
+    let svg = std::fs::read_to_string(dir.join("beta_star_cr.svg")).unwrap();
+    assert!(!svg.contains("required damping reaches g"));
 }
 
 /// A simply supported T300 [45/−45]s square plate (a = 0.3, h = 0.002), default mesh.
@@ -149,69 +153,72 @@ edges = "simply_supported"
 [aero]
 "#;
 
-/// A negligible crossing (strength < `min_strength`) that opens before β_cr is listed
-/// in `coalescences` but does not name the pair: `coalescing_modes` is β_cr's own
-/// (a T300 [45/−45]s square plate on 12 × 12: modes 6–7 cross negligibly at β* ≈ 34,
-/// β_cr is modes 1–2 at β* ≈ 223).
+/// A hump (peak g below the structural g) that opens before β_cr is listed in `humps` and
+/// `coalescences` but does not name the pair: `coalescing_modes` is β_cr's own (a T300
+/// [45/−45]s square plate on 12 × 12: modes 6–7 couple weakly from β* ≈ 34 to 320 with
+/// a peak g of 5.1e-3, β_cr is modes 1–2 at β* ≈ 223). That peak lies within a factor 2
+/// of g = 0.01, so the point warns that its boundary depends on the chosen g.
 #[test]
-fn coalescing_modes_are_those_of_beta_cr_not_of_an_earlier_negligible_crossing() {
+fn coalescing_modes_are_those_of_beta_cr_not_of_an_earlier_hump() {
     let src = format!("{T300_PLATE}[mesh]\nnx = 12\nny = 12\n");
     let out = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();
     let p = &out.points[0];
     let all = p.coalescences.as_ref().unwrap();
     let beta = p.beta_cr.unwrap();
     let first = &all[0];
-    assert!(first.beta_onset < beta && first.strength < 1e-4, "{all:?}");
+    assert!(
+        first.beta_onset < beta && first.peak_g.unwrap() < 0.01,
+        "{all:?}"
+    );
+    assert_eq!(p.humps.as_ref().unwrap()[0], *first);
     let critical = all.iter().find(|c| c.beta_onset == beta).unwrap();
     assert_ne!(first.modes, critical.modes);
     assert_eq!(p.coalescing_modes, Some(critical.modes), "{all:?}");
-    assert_eq!(p.strength, Some(critical.strength));
     assert_eq!(p.coalescing_modes, Some([1, 2]));
+    assert!(first.peak_g.unwrap() >= 0.005, "{first:?}");
+    assert_eq!(p.warnings.len(), 1, "{:?}", p.warnings);
+    assert!(p.warnings[0].contains("modes 6-7"), "{:?}", p.warnings);
 }
 
-/// The mesh-convergence check. A T300 [45/−45]s square plate on its default 8 × 8 mesh
-/// has a weak crossing of modes 6–7 (strength 1.0e-4, just above `min_strength`) at
-/// β* 44.7; on finer meshes it falls below `min_strength` and β_cr is the strong modes
-/// 1–2 at β* ≈ 223.4. The check re-solves the weak point on 12 × 12 and 18 × 18, stops
-/// where two meshes agree within 0.5 %, and reports the last, within 0.5 % of a 24 × 24
-/// solution; `converge = false` keeps the default mesh's value, a given mesh is not
-/// checked, and a strong β_cr (the [0/90]s plate) is confirmed by one refinement.
+/// The mesh-convergence check judges β_g. A T300 [45/−45]s square plate on its default
+/// 8 × 8 mesh has a hump of modes 6–7 at β* 44.7 (on finer meshes it opens elsewhere or
+/// not at all) and β_cr, β_g at the strong modes 1–2, β* ≈ 223.4: the hump sets nothing
+/// off, and β_g is confirmed by one refinement (12 × 12) within 0.5 %, and within 0.5 %
+/// of a 24 × 24 solution; `converge = false` keeps the default mesh's value, a given mesh
+/// is not checked, and the [0/90]s plate is confirmed likewise.
 #[test]
-fn weak_coalescences_are_checked_on_finer_meshes() {
+fn beta_g_is_confirmed_on_a_finer_mesh() {
     let base = T300_PLATE;
     let run = |extra: &str| {
         let src = format!("{base}{extra}");
         let out = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();
         out.points[0].clone()
     };
+    let b = |s: &aeroshell_sweep::record::MeshStepRecord| s.beta_g.unwrap();
     let checked = run("");
     let history = checked.mesh_history.clone().unwrap();
     let meshes: Vec<(usize, usize)> = history.iter().map(|s| (s.nx, s.ny)).collect();
-    assert_eq!(meshes, [(8, 8), (12, 12), (18, 18)], "{history:?}");
+    assert_eq!(meshes, [(8, 8), (12, 12)], "{history:?}");
     assert_eq!(checked.mesh_converged, Some(true));
-    assert_eq!((checked.mesh_nx, checked.mesh_ny), (18, 18));
-    assert_eq!(checked.beta_cr, history[2].beta_cr);
-    let b = |s: &aeroshell_sweep::record::MeshStepRecord| s.beta_cr.unwrap();
-    assert!((b(&history[2]) / b(&history[1]) - 1.0).abs() <= 5e-3);
-    assert!((b(&history[1]) / b(&history[0]) - 1.0).abs() > 1.0);
+    assert_eq!((checked.mesh_nx, checked.mesh_ny), (12, 12));
+    assert_eq!(checked.beta_g, history[1].beta_g);
+    assert!((b(&history[1]) / b(&history[0]) - 1.0).abs() <= 5e-3);
     assert_eq!(checked.coalescing_modes, Some([1, 2]));
 
     let plain = run("[mesh]\nconverge = false\n");
     assert_eq!(plain.mesh_history, None);
     assert_eq!((plain.mesh_nx, plain.mesh_ny), (8, 8));
-    assert!(plain.strength.unwrap() < 1e-2, "{plain:?}");
-    assert_eq!(plain.beta_cr, history[0].beta_cr);
+    assert_eq!(plain.beta_g, history[0].beta_g);
+    assert!(!plain.humps.as_ref().unwrap().is_empty(), "{plain:?}");
 
     let fine = run("[mesh]\nnx = 24\nny = 24\n");
     assert_eq!(fine.mesh_history, None, "a given mesh is not checked");
-    let rel = checked.beta_cr.unwrap() / fine.beta_cr.unwrap() - 1.0;
+    let rel = checked.beta_g.unwrap() / fine.beta_g.unwrap() - 1.0;
     assert!(rel.abs() <= 5e-3, "{rel}");
 
     let src = base.replace("[45/-45]s", "[0/90]s");
     let cross = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();
     let p = &cross.points[0];
-    assert!(p.strength.unwrap() >= 1e-2, "{p:?}");
-    // A strong β_cr is confirmed on the first refinement alone, which agrees.
     let history = p.mesh_history.clone().unwrap();
     let meshes: Vec<(usize, usize)> = history.iter().map(|s| (s.nx, s.ny)).collect();
     assert_eq!(meshes, [(8, 8), (12, 12)], "{history:?}");

@@ -274,6 +274,22 @@ impl<'m> FlutterBases<'m> {
         flow: &Flow,
         extend_past_boundary: Option<f64>,
     ) -> Result<FlutterResult> {
+        self.flutter_at(flow, extend_past_boundary, self.opts.structural_damping_g)
+    }
+
+    /// As [`FlutterBases::flutter_extended`] at the structural damping
+    /// `structural_damping_g` in place of the options' (a sweep over g shares the bases).
+    pub fn flutter_at(
+        &self,
+        flow: &Flow,
+        extend_past_boundary: Option<f64>,
+        structural_damping_g: Option<f64>,
+    ) -> Result<FlutterResult> {
+        let opts = FlutterOptions {
+            structural_damping_g,
+            ..self.opts
+        };
+        opts.validate()?;
         flow.validate()?;
         check_flow_on(self.model, flow)?;
         check_extension(extend_past_boundary)?;
@@ -295,7 +311,7 @@ impl<'m> FlutterBases<'m> {
                         &red,
                         pb.info.clone(),
                         flow,
-                        &self.opts,
+                        &opts,
                         lp,
                         extend_past_boundary,
                     )?;
@@ -313,19 +329,19 @@ impl<'m> FlutterBases<'m> {
                     more: self.has_next(k, b),
                 },
             };
-            let g = self.opts.damping_g(flow);
-            let lp = count::count_loop(&red, &self.opts, &prior, pending.take(), verify, g)?;
+            let g = opts.damping_g(flow);
+            let lp = count::count_loop(&red, &opts, &prior, pending.take(), verify, g)?;
             // Only the basis the loop settles on marches on to the final stop; with no
             // flutter on any count up to `max_modes`, larger bases are not tried (see
             // `count_loop`).
-            let none = count::no_flutter_yet(&lp.history) && red.len() >= self.opts.max_modes;
+            let none = count::no_flutter_yet(&lp.history) && red.len() >= opts.max_modes;
             if lp.converged || !self.has_next(k, b) || none {
                 return count::finish(
                     self.model,
                     &red,
                     b.info.clone(),
                     flow,
-                    &self.opts,
+                    &opts,
                     lp,
                     extend_past_boundary,
                 );

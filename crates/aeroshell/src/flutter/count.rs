@@ -328,6 +328,7 @@ pub(super) fn finish(
     march.run(stop)?;
     let beta_searched = march.beta();
     let crossing: Option<GCrossing> = march.crossing().copied();
+    let peaks_at_g = march.peaks_at_g().to_vec();
     let divergence = march.divergences().first().map(|d| Divergence {
         mode: red.modes.kept[d.branch] + 1,
         ..d.clone()
@@ -353,11 +354,18 @@ pub(super) fn finish(
         true => beta_g,
         false => first.as_ref().map(|c| c.beta_onset),
     };
+    // A hump still open at β_g has its peak over its part below β_g.
     let humps: Vec<Coalescence> = found
         .iter()
         .enumerate()
         .filter(|&(k, c)| Some(k) != critical && beta_g.is_none_or(|b| c.beta_onset < b))
-        .map(|(_, c)| c.clone())
+        .map(|(k, c)| {
+            let mut h = c.clone();
+            if let Some(&(_, peak, at)) = peaks_at_g.iter().find(|p| p.0 == k) {
+                (h.peak_g, h.beta_peak) = (peak, at);
+            }
+            h
+        })
         .collect();
     let mut warnings = Vec::new();
     if from_zero && let Some(c) = &first {

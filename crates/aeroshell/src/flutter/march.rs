@@ -240,6 +240,8 @@ pub struct March {
     guide: Option<f64>,
     /// β_g, once found.
     crossing: Option<GCrossing>,
+    /// (interval, peak g, its β) of the intervals open at β_g, as they stood there.
+    peaks_at_g: Vec<(usize, f64, f64)>,
     /// (β, g, λ) samples of each open interval (index of `found`), for its peak.
     trace: Vec<Vec<(f64, f64, c64)>>,
     /// The eigenvalue solves, block by block where K̄a decouples.
@@ -271,6 +273,7 @@ impl March {
             last_step: 0.0,
             guide: None,
             crossing: None,
+            peaks_at_g: Vec::new(),
             trace: Vec::new(),
             solver: BlockSolver::new(ka),
         }
@@ -289,6 +292,12 @@ impl March {
     /// β_g, once the march has passed it.
     pub fn crossing(&self) -> Option<&GCrossing> {
         self.crossing.as_ref()
+    }
+
+    /// The peak g (and its β) of each interval open at β_g over its part below β_g:
+    /// (index into [`March::found`], peak g, β).
+    pub fn peaks_at_g(&self) -> &[(usize, f64, f64)] {
+        &self.peaks_at_g
     }
 
     /// The β reached.
@@ -497,6 +506,7 @@ impl March {
                         interval: k,
                         lam: r.lam_hi[a],
                     });
+                    self.peaks_at_g = self.peaks_below(r.hi);
                 }
             } else if let Some(pos) = self
                 .open
@@ -577,8 +587,24 @@ impl March {
         }
         if first.is_some() {
             self.crossing = first;
+            self.peaks_at_g = self.peaks_below(beta);
         }
         Ok(())
+    }
+
+    /// (interval, peak g, β) of every open interval over its samples below `beta`.
+    fn peaks_below(&self, beta: f64) -> Vec<(usize, f64, f64)> {
+        self.open
+            .iter()
+            .map(|&k| {
+                let best = self.trace[k]
+                    .iter()
+                    .filter(|s| s.0 < beta)
+                    .max_by(|x, y| x.1.total_cmp(&y.1))
+                    .map_or((0.0, self.found[k].beta_onset), |s| (s.1, s.0));
+                (k, best.0, best.1)
+            })
+            .collect()
     }
 
     /// Refines the peak g of interval `k` from its samples: the vertex of the parabola
@@ -878,7 +904,11 @@ mod tests {
             m.run(Stop::AtG).unwrap();
             let x = *m.crossing().expect("beta_g");
             let want = (2.25 + (2.5 * g) * (2.5 * g)).sqrt();
-            assert!((x.beta - want).abs() <= 3e-9 * want, "g {g}: {} vs {want}", x.beta);
+            assert!(
+                (x.beta - want).abs() <= 3e-9 * want,
+                "g {g}: {} vs {want}",
+                x.beta
+            );
             if g > 0.0 {
                 assert!((required_g(x.lam) - g).abs() <= 1e-6 * g, "{:?}", x.lam);
             }
@@ -903,7 +933,11 @@ mod tests {
         let g_of = |b: f64| {
             let d = 9.0 - 24.0 * b + 12.0 * b * b;
             let re = 2.5 - 2.0 * b;
-            if d < 0.0 && re > 0.0 { (-d).sqrt() / (2.0 * re) } else { 0.0 }
+            if d < 0.0 && re > 0.0 {
+                (-d).sqrt() / (2.0 * re)
+            } else {
+                0.0
+            }
         };
         // Re λ reaches 0 at β = 1.25, inside the interval: restrict the search below it.
         let peak_scan = (0..=20000)
