@@ -7,6 +7,7 @@ mod laminate;
 mod panels;
 mod plates;
 mod properties;
+mod required_damping;
 /// The independent solutions the tests compare with (`crates/aeroshell-reference`).
 use aeroshell_reference as reference;
 mod shells;
