@@ -87,3 +87,54 @@ fn check_compares_with_expected() {
             .contains("FAIL point 0: lambda_cr")
     );
 }
+
+/// `--vg`: the points with coalescence diagrams (every point of a small sweep) get their
+/// loci in results.json — β, β*, and per branch the frequency and the required damping
+/// g, which reaches the point's `structural_damping_g` at `beta_g` on the coalescing
+/// pair's branches — and V-g, V-f plots; without it neither.
+#[test]
+fn vg_writes_loci_and_plots() {
+    let dir = scratch("cli-vg");
+    std::fs::write(dir.join("plate.toml"), plate_flow_sweep()).unwrap();
+    let out = sweep(&dir, &["plate.toml", "--vg", "-q", "--out", "vg"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(dir.join("vg/results.json")).unwrap();
+    let json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    for p in json["points"].as_array().unwrap() {
+        let i = p["index"].as_u64().unwrap();
+        assert!(dir.join(format!("vg/vg_{i}.svg")).exists());
+        assert!(dir.join(format!("vg/vf_{i}.svg")).exists());
+        let loci = &p["loci"];
+        let beta: Vec<f64> = serde_json::from_value(loci["beta"].clone()).unwrap();
+        let g: Vec<Vec<Option<f64>>> = serde_json::from_value(loci["g"].clone()).unwrap();
+        let pair: Vec<usize> = serde_json::from_value(p["coalescing_modes"].clone()).unwrap();
+        let (beta_g, target) = (
+            p["beta_g"].as_f64().unwrap(),
+            p["structural_damping_g"].as_f64().unwrap(),
+        );
+        // The pair's g is below target before beta_g and reaches it past beta_g.
+        let branch = &g[pair[0] - 1];
+        let below = beta.iter().zip(branch).filter(|(b, _)| **b < beta_g);
+        assert!(below.clone().count() > 2);
+        assert!(
+            below
+                .map(|(_, g)| g.unwrap_or(f64::INFINITY))
+                .all(|g| g < target)
+        );
+        let past = beta
+            .iter()
+            .zip(branch)
+            .filter(|(b, _)| **b > beta_g * (1.0 + 1e-6))
+            .map(|(_, g)| g.unwrap_or(f64::INFINITY));
+        assert!(past.clone().count() > 0 && past.clone().all(|g| g >= target));
+    }
+    let plain = sweep(&dir, &["plate.toml", "-q", "--out", "plain"]);
+    assert!(plain.status.success());
+    assert!(!dir.join("plain/vg_0.svg").exists());
+    let text = std::fs::read_to_string(dir.join("plain/results.json")).unwrap();
+    assert!(!text.contains("\"loci\""));
+}

@@ -585,23 +585,32 @@ impl March {
                 });
             }
         }
-        if first.is_some() {
+        if let Some(x) = first {
             self.crossing = first;
-            self.peaks_at_g = self.peaks_below(beta);
+            self.peaks_at_g = self.peaks_below(x.beta);
         }
         Ok(())
     }
 
-    /// (interval, peak g, β) of every open interval over its samples below `beta`.
+    /// (interval, peak g, β) of every open interval up to `beta`: over its samples below
+    /// it and its g at `beta`, interpolated linearly between the samples around it.
     fn peaks_below(&self, beta: f64) -> Vec<(usize, f64, f64)> {
         self.open
             .iter()
             .map(|&k| {
-                let best = self.trace[k]
-                    .iter()
-                    .filter(|s| s.0 < beta)
+                let t = &self.trace[k];
+                let below = t.iter().filter(|s| s.0 <= beta);
+                let mut best = below
                     .max_by(|x, y| x.1.total_cmp(&y.1))
                     .map_or((0.0, self.found[k].beta_onset), |s| (s.1, s.0));
+                let j = t.partition_point(|s| s.0 <= beta);
+                if j > 0 && j < t.len() {
+                    let ((b0, g0, _), (b1, g1, _)) = (t[j - 1], t[j]);
+                    let at = g0 + (g1 - g0) * (beta - b0) / (b1 - b0);
+                    if at.is_finite() && at > best.0 {
+                        best = (at, beta);
+                    }
+                }
                 (k, best.0, best.1)
             })
             .collect()
