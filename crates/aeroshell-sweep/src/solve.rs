@@ -11,6 +11,7 @@ use crate::plan::Point;
 use crate::record::{BoundaryNames, MeshStepRecord, Param, Params, PointRecord, PointSetup};
 use crate::shapes::ShapeField;
 use aeroshell::flutter::{FlutterBases, FlutterOptions};
+use aeroshell::study::{MeshStudy, StudyOptions, StudyPoint};
 use aeroshell::{Model, ModelOptions};
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -296,124 +297,45 @@ fn solve_group<'p>(
     }
 }
 
-/// Relative change of β_g between meshes that counts as converged.
-const MESH_TOLERANCE: f64 = 5e-3;
-/// Refinements of the mesh-convergence check at most.
-const MESH_REFINEMENTS: usize = 3;
-/// Elements of the finest mesh the check builds at most (64 × 64).
-const MESH_MAX_ELEMENTS: usize = 4096;
-/// Least share of harmonic n in the modes of β_cr on an exact strip below which the
-/// check refines the circumferential mesh (`FlutterInfo::circumferential_purity`).
-const PURITY_MIN: f64 = 0.99999;
-
-/// The mesh-convergence check of one group, judged on β_g (the headline's certificate;
-/// the onset β_cr of a weakly coupled pair follows the small frequency gap that opens it,
-/// where its g-crossing moves little).
-///
-/// Every point with a boundary is *confirmed* on the first refinement (1.5 × in each
-/// direction; along the generator only, on a strip): where β_g there agrees within 0.5 %
-/// it is settled. A point that moved, or whose mode-count loop did not converge (the
-/// basis missed something, and a finer mesh can show it), goes on under the three-mesh
-/// rule: refined by 1.5 until the last change of β_g is within 0.5 % and no larger than
-/// the change before it; at most three refinements and 64 × 64 elements. The last mesh's
-/// result is reported, with the history. Humps whose peak g stays below the structural g
-/// set nothing off: they are not the boundary.
-///
-/// On a strip exact for its wall a point is also checked, in the circumferential mesh,
-/// when its modes up to β_cr's pair are not pure harmonics of n (share below
-/// [`PURITY_MIN`]): a mode of another harmonic near-degenerate with an n-wave mode
-/// leaks into it on a coarse θ mesh (a 60° [0/90/0] cone at n = 2 on the 2-element
-/// quarter strip: share 0.985, its β_cr 3 % low, frequencies right to 5 digits).
-/// Such points (and a point checked along the generator once a finer mesh's modes are
-/// aliased) have ny refined by 1.5 at each step (rounded up to even, so that a
-/// quarter strip stays one), until the same agreement.
-///
-/// The check runs one refinement at a time across all groups of a sweep
-/// ([`solve_points`]), so that the cores share each level's solves rather than wait on
-/// one group's chain of finer meshes.
-struct MeshCheck {
-    /// A mode-count loop that did not settle: checked along the generator on three
-    /// meshes at least.
-    weak: Vec<bool>,
-    /// Settled: confirmed by the first refinement alone when it agrees (an aliased point
-    /// is refined around the circumference too).
-    confirm: Vec<bool>,
-    /// Aliased modes (on this or a finer mesh): checked around the circumference.
-    impure: Vec<bool>,
-    /// The points checked, in group order.
-    checked: Vec<usize>,
-    history: Vec<Vec<MeshStepRecord>>,
-    agreed: Vec<bool>,
-    /// Points still moving.
-    todo: Vec<usize>,
-    /// The last mesh solved (a quarter-wave strip's model meshes half of its ny).
-    mesh: (usize, usize),
-    revolution: bool,
+/// The study's view of a solved point (none: it failed).
+fn study_point(o: &Outcome) -> Option<StudyPoint> {
+    let r = &o.record;
+    (r.status == "ok").then(|| StudyPoint {
+        beta_g: r.beta_g,
+        beta_cr: r.beta_cr,
+        mode_count_converged: r.mode_count_converged != Some(false),
+        purity: r.circumferential_purity,
+    })
 }
 
-/// A solved point with a flutter boundary.
-fn solved_ok(o: &Outcome) -> bool {
-    o.record.status == "ok" && o.record.beta_g.is_some()
-}
-
-/// β_cr of point `o` on aliased modes ([`PURITY_MIN`]).
-fn aliased(o: &Outcome) -> bool {
-    solved_ok(o)
-        && o.record
-            .circumferential_purity
-            .is_some_and(|p| p < PURITY_MIN)
-}
-
-/// One step of a mesh history.
-fn step_record(o: &Outcome) -> MeshStepRecord {
-    MeshStepRecord {
-        nx: o.record.mesh_nx,
-        ny: o.record.mesh_ny,
-        beta_g: o.record.beta_g,
-        beta_cr: o.record.beta_cr,
-    }
-}
+/// The mesh-convergence study of one group ([`aeroshell::study`]): its points solved on
+/// each finer mesh on one shared model and basis ladder.
+struct MeshCheck(MeshStudy);
 
 impl MeshCheck {
-    /// The check of a group's `outcomes` on its mesh `mesh`.
+    /// The study of a group's `outcomes` on its mesh `mesh`.
     fn new(outcomes: &[Outcome], revolution: bool, mesh: (usize, usize)) -> Self {
-        let weak: Vec<bool> = outcomes
-            .iter()
-            .map(|o| solved_ok(o) && o.record.mode_count_converged == Some(false))
-            .collect();
-        let impure: Vec<bool> = outcomes.iter().map(aliased).collect();
-        let confirm: Vec<bool> = (0..outcomes.len())
-            .map(|k| solved_ok(&outcomes[k]) && !weak[k])
-            .collect();
-        let checked: Vec<usize> = (0..outcomes.len())
-            .filter(|&k| weak[k] || impure[k] || confirm[k])
-            .collect();
-        Self {
-            confirm,
-            history: outcomes.iter().map(|o| vec![step_record(o)]).collect(),
-            agreed: vec![false; outcomes.len()],
-            todo: checked.clone(),
-            weak,
-            impure,
-            checked,
+        let points: Vec<Option<StudyPoint>> = outcomes.iter().map(study_point).collect();
+        Self(MeshStudy::new(
+            &points,
             mesh,
             revolution,
-        }
+            &StudyOptions::default(),
+        ))
     }
 
-    /// Whether point `k` is checked.
+    /// Whether point `k` is studied.
     fn takes(&self, k: usize) -> bool {
-        self.checked.binary_search(&k).is_ok()
+        self.0.takes(k)
     }
 
     /// Whether a refinement is still to run.
     fn active(&self) -> bool {
-        !self.todo.is_empty()
+        !self.0.todo().is_empty()
     }
 
-    /// Solves the points still moving on the next finer mesh; ends the check (no point
-    /// left to do) when none moves, the mesh would be too large or the finer structure
-    /// fails.
+    /// Solves the points still moving on the next finer mesh; a point that fails there
+    /// keeps its last result, and a finer structure that cannot be built ends the study.
     fn refine(
         &mut self,
         points: &[&Point],
@@ -421,27 +343,11 @@ impl MeshCheck {
         outcomes: &mut [Outcome],
         detail: &(dyn Fn(usize) -> bool + Sync),
     ) {
-        let (mut nx, mut ny) = self.mesh;
-        if !self.revolution {
-            nx = (3 * nx).div_ceil(2);
-            ny = (3 * ny).div_ceil(2);
-        } else {
-            if self.todo.iter().any(|&k| self.weak[k] || self.confirm[k]) {
-                nx = (3 * nx).div_ceil(2);
-            }
-            // Even, so that a quarter-wave strip stays one (4, 6, 10, 16; 8, 12, 18, 28).
-            if self.todo.iter().any(|&k| self.impure[k]) {
-                ny = (3 * ny).div_ceil(2);
-                ny += ny % 2;
-            }
-        }
-        self.mesh = (nx, ny);
-        if nx * ny > MESH_MAX_ELEMENTS {
-            self.todo.clear();
+        let Some((nx, ny)) = self.0.next_mesh() else {
             return;
-        }
-        let refined: Vec<Point> = self
-            .todo
+        };
+        let todo = self.0.todo().to_vec();
+        let refined: Vec<Point> = todo
             .iter()
             .map(|&k| {
                 let mut p = points[k].clone();
@@ -450,17 +356,18 @@ impl MeshCheck {
                 p
             })
             .collect();
+        let none = vec![None; todo.len()];
         let Ok(Ok((m, fo))) = catch_unwind(AssertUnwindSafe(|| structure(&refined[0].case))) else {
-            self.todo.clear();
+            self.0.update(&none);
             return;
         };
         let Ok(bases) = FlutterBases::new(&m, &fo) else {
-            self.todo.clear();
+            self.0.update(&none);
             return;
         };
         let new: Vec<Outcome> = refined
             .par_iter()
-            .zip(self.todo.par_iter())
+            .zip(todo.par_iter())
             .map(|(p, &k)| {
                 let su = PointSetup {
                     mesh: (nx, ny),
@@ -469,49 +376,38 @@ impl MeshCheck {
                 solve_one(&m, &bases, p, &su, detail(p.index))
             })
             .collect();
-        let mut next = Vec::new();
-        for (&k, o) in self.todo.iter().zip(new) {
-            // A point that fails on the finer mesh keeps its last result, unconverged.
-            if o.record.status != "ok" {
-                continue;
-            }
-            self.history[k].push(step_record(&o));
-            // A finer generator mesh can bring in aliased modes: ny follows from then on.
-            self.impure[k] |= aliased(&o);
-            // Converged: the last change within the tolerance and no larger than the one
-            // before it (three meshes at least: two can agree by a crossing of a
-            // non-monotone history — a clamped–SS [45/−45]s plate at ψ = 60°: 8², 12²
-            // within 0.4 %, its neighbouring angles still moving by 1–3 % on 18²).
-            let change = |x: &MeshStepRecord, y: &MeshStepRecord| match (x.beta_g, y.beta_g) {
-                (Some(x), Some(y)) => ((y - x) / y).abs(),
-                _ => f64::INFINITY,
-            };
-            let agree = match self.history[k].as_slice() {
-                [.., a, b, c] => {
-                    let (last, prev) = (change(b, c), change(a, b));
-                    last <= MESH_TOLERANCE && last <= prev
-                }
-                // A settled point is confirmed by one finer mesh; one that moved goes on
-                // under the three-mesh rule.
-                [a, b] if self.confirm[k] => change(a, b) <= MESH_TOLERANCE,
-                _ => false,
-            };
-            outcomes[k] = o;
-            self.agreed[k] = agree;
-            if !agree {
-                next.push(k);
+        let studied: Vec<Option<StudyPoint>> = new.iter().map(study_point).collect();
+        let taken = self.0.update(&studied);
+        for ((&k, o), t) in todo.iter().zip(new).zip(taken) {
+            if t {
+                outcomes[k] = o;
             }
         }
-        self.todo = next;
     }
 
-    /// Writes the verdicts and histories into the checked points' records.
-    fn finish(mut self, outcomes: &mut [Outcome]) {
-        for &k in &self.checked {
-            let r = &mut outcomes[k].record;
-            r.mesh_converged = Some(self.agreed[k]);
-            r.mesh_history = Some(std::mem::take(&mut self.history[k]));
+    /// Writes the verdicts and histories into the studied points' records.
+    fn finish(self, outcomes: &mut [Outcome]) {
+        for (k, o) in outcomes.iter_mut().enumerate() {
+            if let Some(v) = self.0.verdict(k) {
+                o.record.mesh_converged = Some(v.converged);
+                o.record.mesh_history = Some(
+                    v.history
+                        .iter()
+                        .map(|s| MeshStepRecord {
+                            nx: s.nx,
+                            ny: s.ny,
+                            beta_g: s.beta_g,
+                            beta_cr: s.beta_cr,
+                        })
+                        .collect(),
+                );
+            }
         }
+    }
+
+    /// The points studied.
+    fn checked(&self, n: usize) -> Vec<usize> {
+        (0..n).filter(|&k| self.0.takes(k)).collect()
     }
 }
 
@@ -533,7 +429,7 @@ pub fn solve_points(
             solve_group(members, integer, detail, solved)
         })
         .collect();
-    for _ in 0..MESH_REFINEMENTS {
+    for _ in 0..StudyOptions::default().refinements {
         solved_groups.par_iter_mut().for_each(|g| {
             if let Some(c) = g.check.as_mut().filter(|c| c.active()) {
                 c.refine(&g.points, &g.setups, &mut g.outcomes, detail);
@@ -543,7 +439,7 @@ pub fn solve_points(
     let mut slots: Vec<Option<Outcome>> = vec![None; points.len()];
     for (g, mut group) in groups.iter().zip(solved_groups) {
         if let Some(c) = group.check.take() {
-            let checked = c.checked.clone();
+            let checked = c.checked(group.outcomes.len());
             c.finish(&mut group.outcomes);
             checked.iter().for_each(|&k| solved(&group.outcomes[k]));
         }

@@ -50,6 +50,7 @@ pub mod harmonic;
 pub mod laminate;
 pub mod mesh;
 pub mod model;
+pub mod study;
 pub mod surface;
 pub use error::{Error, Result};
 pub use model::{CircumferentialModel, Geometry, Model, ModelOptions};

@@ -170,12 +170,15 @@ fn coalescing_modes_are_those_of_beta_cr_not_of_an_earlier_hump() {
         first.beta_onset < beta && first.peak_g.unwrap() < 0.01,
         "{all:?}"
     );
-    assert_eq!(p.humps.as_ref().unwrap()[0], *first);
+    // The hump's peak is over its part below β_g; the interval's over the whole search.
+    let hump = &p.humps.as_ref().unwrap()[0];
+    assert_eq!((hump.modes, hump.beta_onset), (first.modes, first.beta_onset));
+    assert!(hump.peak_g <= first.peak_g && hump.beta_peak <= p.beta_g.unwrap());
     let critical = all.iter().find(|c| c.beta_onset == beta).unwrap();
     assert_ne!(first.modes, critical.modes);
     assert_eq!(p.coalescing_modes, Some(critical.modes), "{all:?}");
     assert_eq!(p.coalescing_modes, Some([1, 2]));
-    assert!(first.peak_g.unwrap() >= 0.005, "{first:?}");
+    assert!(hump.peak_g.unwrap() >= 0.005, "{hump:?}");
     assert_eq!(p.warnings.len(), 1, "{:?}", p.warnings);
     assert!(p.warnings[0].contains("modes 6-7"), "{:?}", p.warnings);
 }
@@ -239,4 +242,43 @@ fn a_fixed_mode_count_reports_no_convergence_verdict() {
     let free = super::support::plate("").replace("count = 12", "");
     let free = run_case(&Case::from_toml_str(&free).unwrap(), &RunOptions::default()).unwrap();
     assert_eq!(free.points[0].mode_count_converged, Some(true));
+}
+
+/// One convergence driver: the case runner's point and the core's
+/// `Model::flutter_converged` on the case's model give the same β_g, β_cr, mesh history
+/// and verdict, bit for bit (the T300 [45/−45]s plate, whose β_g is confirmed on 12 × 12,
+/// and a 60° [0/90/0] T300 cone strip at n = 2, refined around the circumference).
+#[test]
+fn the_case_runner_and_the_core_study_agree() {
+    use aeroshell::study::StudyOptions;
+    let cone =
+        super::support::t300_cone(60.0, "x0 = \"clamped\"\nx1 = \"simply_supported\"", 2, "");
+    for src in [T300_PLATE.to_string(), cone] {
+        let case = Case::from_toml_str(&src).unwrap();
+        let out = run_case(&case, &RunOptions::default()).unwrap();
+        let p = &out.points[0];
+        let point = aeroshell_sweep::plan(&case).unwrap().remove(0).case;
+        let (g, lam, b, mo, flow, fo) = aeroshell_sweep::model::build(&point).unwrap();
+        let model = aeroshell::Model::new(g, lam, b, mo).unwrap();
+        let (r, verdict) = model
+            .flutter_converged(&flow, &fo, &StudyOptions::default())
+            .unwrap();
+        let v = verdict.expect("a studied point");
+        assert_eq!(r.beta_g, p.beta_g);
+        assert_eq!(r.beta_cr, p.beta_cr);
+        assert_eq!(Some(v.converged), p.mesh_converged);
+        let runner: Vec<_> = p
+            .mesh_history
+            .as_ref()
+            .unwrap()
+            .iter()
+            .map(|s| (s.nx, s.ny, s.beta_g, s.beta_cr))
+            .collect();
+        let core: Vec<_> = v
+            .history
+            .iter()
+            .map(|s| (s.nx, s.ny, s.beta_g, s.beta_cr))
+            .collect();
+        assert_eq!(runner, core);
+    }
 }
