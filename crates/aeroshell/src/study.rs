@@ -290,13 +290,13 @@ impl Model {
     /// This structure on the mesh `(nx, ny)`, every other input the same.
     pub fn with_mesh(&self, (nx, ny): (usize, usize)) -> Result<Model> {
         Model::new(
-            self.geometry().clone(),
+            *self.geometry(),
             self.laminate().clone(),
-            self.boundary().clone(),
+            *self.boundary(),
             ModelOptions {
                 nx: Some(nx),
                 ny: Some(ny),
-                ..self.options().clone()
+                ..*self.options()
             },
         )
     }
