@@ -67,6 +67,9 @@ def test_to_pandas() -> None:
     for col in ("theta_deg", "flow_angle_deg", "beta_cr", "lambda_cr", "frequency_1", "status"):
         assert col in df.columns
     assert "lambda_cr" in s.to_json()
+    text = repr(s)
+    assert "\n" not in text and "points=4" in text and "ok=4" in text, text
+    assert s.to_dict()["points"] == s.points
 
 
 def test_minimize_adds_critical() -> None:
@@ -121,7 +124,8 @@ def test_beta_g_is_confirmed_on_a_finer_mesh() -> None:
     """A T300 [45/−45]s square plate: the 8 × 8 hump (modes 6–7 from β* 44.7) is passed,
     and β_g of the strong modes 1–2 (β_cr* ≈ 223.5) is confirmed on 12 × 12 within 0.5 %
     (the Rust test `plate::beta_g_is_confirmed_on_a_finer_mesh`); ``converge = false``
-    keeps the default mesh, and so does ``Case.model()``."""
+    keeps the default mesh, and so does ``Model.flutter(converge=False)``; the case's model
+    converges by default, to the same numbers as run_case."""
     d: dict[str, Any] = {
         "title": "T300 [45/-45]s square plate",
         "materials": {"t300": {"e1": 181.0e9, "e2": 10.3e9, "g12": 7.17e9, "nu12": 0.28, "rho": 1600.0}},
@@ -139,9 +143,18 @@ def test_beta_g_is_confirmed_on_a_finer_mesh() -> None:
     q = ae.run_case(ae.Case.from_dict(off))[0]
     assert q["mesh_history"] is None and q["beta_star_cr"] == pytest.approx(223.5, rel=5e-3)
     assert q["humps"][0]["modes"] == [6, 7] and q["humps"][0]["beta_star_onset"] == pytest.approx(44.69, rel=2e-3)
-    r = ae.Case.from_dict(d).model().flutter()
+    r = ae.Case.from_dict(d).model().flutter(converge=False)
     assert r.beta_star_cr == pytest.approx(q["beta_star_cr"], rel=1e-9)
     assert r.beta_star_g == pytest.approx(q["beta_star_g"], rel=1e-9)
+    assert r.mesh_converged is None and r.mesh_history is None
+    # One path: the case's model converges as run_case does, to the last digit.
+    c = ae.Case.from_dict(d)
+    same = c.model().flutter(**c.flutter_kwargs())
+    assert same.beta_g == p["beta_g"] and same.beta_cr == p["beta_cr"]
+    assert same.mesh_converged is True
+    assert [(s.nx, s.ny, s.beta_g) for s in same.mesh_history or ()] == [
+        (h["nx"], h["ny"], h["beta_g"]) for h in p["mesh_history"]
+    ]
 
 
 def test_aliased_strip_is_checked_around_the_circumference() -> None:
@@ -162,7 +175,7 @@ def test_aliased_strip_is_checked_around_the_circumference() -> None:
     p = ae.run_case(ae.Case.from_dict(d))[0]
     assert [(h["nx"], h["ny"]) for h in p["mesh_history"]] == [(20, 4), (30, 6), (45, 10)]
     assert p["mesh_converged"] is True and p["circumferential_purity"] > 0.9999
-    coarse = ae.Case.from_dict(d).model().flutter()
+    coarse = ae.Case.from_dict(d).model().flutter(converge=False)
     assert coarse.circumferential_purity is not None and coarse.circumferential_purity < 0.99999
     assert coarse.beta_cr is not None and coarse.beta_cr < 0.98 * p["beta_cr"]
     fine = copy.deepcopy(d)

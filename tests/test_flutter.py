@@ -174,3 +174,17 @@ def test_trailing_edge_clamped_panel_reports_static_divergence() -> None:
     assert res.lambda_div == pytest.approx(6.329703, rel=1e-4)
     res = ae.Model(plate, lam, ae.BoundaryConditions("free", x0="clamped")).flutter()
     assert res.divergence is None and res.lambda_div is None and res.has_flutter
+
+
+def test_reprs_are_one_screen(ss_result: ae.FlutterResult) -> None:
+    """``print(result)`` gives the headline values, not the arrays; the data stays in the
+    attributes, ``to_dict()`` and ``to_pandas()``."""
+    text = repr(ss_result)
+    assert "\n" not in text and len(text) < 400, text
+    assert "beta_g=" in text and "coalescing_modes=(1, 2)" in text
+    assert repr(ss_result.loci).startswith("Loci(branches=")
+    d = ss_result.to_dict()
+    assert d["beta_g"] == ss_result.beta_g and isinstance(d["frequencies"], list)
+    pd = pytest.importorskip("pandas")
+    table = ss_result.to_pandas()
+    assert isinstance(table, pd.DataFrame) and len(table) == len(ss_result.coalescences)

@@ -17,7 +17,7 @@ from __future__ import annotations
 from ._native import __version__
 from .case import Case, CaseLike, SweepResult, run_case, sweep
 from .errors import AeroshellError, ConvergenceError, InputError, TooLargeError, UnconstrainedError
-from .flutter import Coalescence, DampedBoundary, Divergence, FlutterResult, Loci, ModeCountStep
+from .flutter import Coalescence, DampedBoundary, Divergence, FlutterResult, Loci, MeshStep, ModeCountStep
 from .geometry import (
     BoundaryConditions,
     Cone,
@@ -51,6 +51,7 @@ __all__ = [
     "Loci",
     "Material",
     "Matrices",
+    "MeshStep",
     "ModeCountStep",
     "Model",
     "Ply",

@@ -73,6 +73,20 @@ class SweepResult:
             rows.append(row)
         return pd.DataFrame(rows)
 
+    def __repr__(self) -> str:
+        ok = sum(p.get("status") == "ok" for p in self.points)
+        flagged = sum(p.get("mode_count_converged") is False or p.get("mesh_converged") is False for p in self.points)
+        warned = sum(bool(p.get("warnings")) for p in self.points)
+        title = self.case.get("title", "")
+        return (
+            f"SweepResult(title={title!r}, points={len(self.points)}, ok={ok}, "
+            f"unconverged={flagged}, with_warnings={warned}, critical={len(self.critical)})"
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        """The results.json object: ``case``, ``points``, ``critical``."""
+        return {"case": self.case, "points": self.points, "critical": self.critical}
+
     @classmethod
     def _from_json(cls, text: str) -> SweepResult:
         d = json.loads(text)

@@ -10,13 +10,14 @@ Re s > 0; its required damping 2 Re s / |Im s| reaching g), the details in ``dam
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["Coalescence", "DampedBoundary", "FlutterResult", "Loci", "ModeCountStep"]
+__all__ = ["Coalescence", "DampedBoundary", "FlutterResult", "Loci", "MeshStep", "ModeCountStep"]
 
 
 def _array(values: Any) -> NDArray[np.float64]:
@@ -93,6 +94,9 @@ class Loci:
     growth: NDArray[np.float64]
     damping: NDArray[np.float64]
 
+    def __repr__(self) -> str:
+        return f"Loci(branches={self.frequency.shape[0]}, samples={len(self.beta)})"
+
 
 @dataclass(frozen=True)
 class ModeCountStep:
@@ -100,6 +104,16 @@ class ModeCountStep:
     loop converges) and β_cr found."""
 
     modes: int
+    beta_g: float | None
+    beta_cr: float | None
+
+
+@dataclass(frozen=True)
+class MeshStep:
+    """One mesh of a mesh-convergence study: its size and the β_g, β_cr found on it."""
+
+    nx: int
+    ny: int
     beta_g: float | None
     beta_cr: float | None
 
@@ -148,6 +162,8 @@ class FlutterResult:
     max_residual: float
     reference_length: float
     reference_rigidity: float
+    mesh_converged: bool | None = None
+    mesh_history: tuple[MeshStep, ...] | None = None
 
     @property
     def mode(self) -> NDArray[np.complex128] | None:
@@ -162,6 +178,52 @@ class FlutterResult:
         if self.divergence is None:
             return None
         return self.divergence.beta * self.reference_length**3 / self.reference_rigidity
+
+    def __repr__(self) -> str:
+        def num(v: float | None) -> str:
+            return "None" if v is None else f"{v:.6g}"
+
+        conv = self.converged if self.mesh_converged is None else self.converged and self.mesh_converged
+        return (
+            f"FlutterResult(beta_cr={num(self.beta_cr)}, beta_g={num(self.beta_g)}, "
+            f"structural_damping_g={self.structural_damping_g:g}, lambda_cr={num(self.lambda_cr)}, "
+            f"coalescing_modes={self.coalescing_modes}, converged={conv}, modes_used={self.modes_used}, "
+            f"humps={len(self.humps)}, warnings={len(self.warnings)})"
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        """Every field as plain data (arrays as lists, records as dicts)."""
+
+        def plain(v: Any) -> Any:
+            if isinstance(v, np.ndarray):
+                return v.tolist()
+            if dataclasses.is_dataclass(v) and not isinstance(v, type):
+                return {f.name: plain(getattr(v, f.name)) for f in dataclasses.fields(v)}
+            if isinstance(v, tuple):
+                return [plain(x) for x in v]
+            return v
+
+        return {f.name: plain(getattr(self, f.name)) for f in dataclasses.fields(self)}
+
+    def to_pandas(self) -> Any:
+        """The coalescence intervals as a table (one row each: modes, onset, end, ω, peak g,
+        its β; ``is_hump`` for the humps below β_g). Needs pandas."""
+        import pandas as pd
+
+        humps = {(h.modes, h.beta_onset) for h in self.humps}
+        rows = [
+            {
+                "modes": c.modes,
+                "beta_onset": c.beta_onset,
+                "beta_end": c.beta_end,
+                "omega": c.omega,
+                "peak_g": c.peak_g,
+                "beta_peak": c.beta_peak,
+                "is_hump": (c.modes, c.beta_onset) in humps,
+            }
+            for c in self.coalescences
+        ]
+        return pd.DataFrame(rows)
 
     @property
     def has_flutter(self) -> bool:
@@ -214,4 +276,8 @@ class FlutterResult:
             max_residual=info["eigen"]["max_residual"],
             reference_length=d["reference_length"],
             reference_rigidity=d["reference_rigidity"],
+            mesh_converged=d.get("mesh_converged"),
+            mesh_history=None
+            if d.get("mesh_history") is None
+            else tuple(MeshStep(s["nx"], s["ny"], s["beta_g"], s["beta_cr"]) for s in d["mesh_history"]),
         )

@@ -114,8 +114,8 @@ class Case:
 
     def model(self) -> Model:
         """The :class:`~aeroshell.Model` of a case without a sweep, on the case's mesh (or
-        the default one): the mesh-convergence check of weak coalescences belongs to
-        :func:`run_case` and :func:`sweep` only."""
+        the default one); its :meth:`Model.flutter` studies β_g on finer meshes as
+        :func:`run_case` does where the case leaves the mesh to the solver."""
         return Model.from_case(self)
 
     def flutter_kwargs(self) -> dict[str, Any]:
@@ -282,6 +282,7 @@ class Model:
         full_order_check: bool = False,
         extend_past_boundary: float | None = 1.0,
         structural_damping_g: float | None = None,
+        converge: bool | None = None,
     ) -> FlutterResult:
         """The flutter boundary in a supersonic flow at ``flow_angle_deg`` from α1.
 
@@ -299,11 +300,16 @@ class Model:
         ``humps``. ``extend_past_boundary``: the search ends at this factor × β_g
         (default 1; e.g. 1.5 for loci past flutter in a coalescence or V-g plot; ``None``:
         at ``beta_max``). ``coalescences`` lists every interval opening below
-        ``beta_searched``.
+        ``beta_searched``. ``converge``: study β_g on finer meshes (the case runner's
+        mesh check, ``mesh_history``, ``mesh_converged``; the result is that of the last
+        mesh); ``None`` does so for a model of a case that leaves the mesh to the solver
+        (:meth:`Model.from_case`, as :func:`run_case`), not for a model on a given mesh.
         """
+        if converge is None:
+            converge = self._case is not None and self._case._case.converges
         d = self._model.flutter(
             flow_angle_deg, mach, curvature_correction, mu, velocity, damping_ratio, modes, beta_max,
-            full_order_check, extend_past_boundary, structural_damping_g,
+            full_order_check, extend_past_boundary, structural_damping_g, converge,
         )
         return FlutterResult._from_native(d)
 

@@ -69,6 +69,7 @@ pub(crate) fn request_of(case: &Case) -> Request {
         full_order_check: false,
         extend_past_boundary: aeroshell::flutter::FlutterOptions::default().extend_past_boundary,
         structural_damping_g: case.flutter.structural_damping_g,
+        converge: case.mesh.converges(),
     }
 }
 
@@ -108,6 +109,14 @@ impl PyCase {
     #[getter]
     fn title(&self) -> &str {
         &self.case.title
+    }
+
+    /// True when the solver chooses and converges the mesh (`[mesh]` leaves nx, ny out,
+    /// or `converge = true`): the case runner and `Model.flutter` then study β_g on finer
+    /// meshes.
+    #[getter]
+    fn converges(&self) -> bool {
+        self.case.mesh.converges()
     }
 
     /// True when the case has a `[sweep]`.

@@ -22,6 +22,8 @@ pub(crate) struct Request {
     pub full_order_check: bool,
     pub extend_past_boundary: Option<f64>,
     pub structural_damping_g: Option<f64>,
+    /// Converge β_g in the mesh (`aeroshell::study`).
+    pub converge: bool,
 }
 
 impl Request {
@@ -127,9 +129,30 @@ pub(crate) fn flutter<'py>(
     req: &Request,
 ) -> PyResultA<Bound<'py, PyAny>> {
     let (flow, opts) = req.to_core(model.dofs())?;
+    let converge = req.converge;
     let v = run(py, || -> Result<Value, Error> {
-        let r = model.flutter(&flow, &opts)?;
-        result_json(model, &r)
+        if !converge {
+            let mut v = result_json(model, &model.flutter(&flow, &opts)?)?;
+            if let Value::Object(o) = &mut v {
+                o.insert("mesh_converged".into(), Value::Null);
+                o.insert("mesh_history".into(), Value::Null);
+            }
+            return Ok(v);
+        }
+        let study = aeroshell::study::StudyOptions::default();
+        let (r, verdict) = model.flutter_converged(&flow, &opts, &study)?;
+        let mut v = result_json(model, &r)?;
+        if let Value::Object(o) = &mut v {
+            o.insert(
+                "mesh_converged".into(),
+                json!(verdict.as_ref().map(|v| v.converged)),
+            );
+            o.insert(
+                "mesh_history".into(),
+                json!(verdict.as_ref().map(|v| &v.history)),
+            );
+        }
+        Ok(v)
     })?;
     Ok(to_py(py, &v)?)
 }

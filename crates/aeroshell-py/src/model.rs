@@ -312,7 +312,7 @@ impl PyModel {
     }
 
     /// Flutter boundary; see `aeroshell.Model.flutter`. Returns plain data (dict).
-    #[pyo3(signature = (flow_angle_deg = 0.0, mach = None, curvature_correction = false, mu = None, velocity = None, damping_ratio = 0.0, modes = None, beta_max = None, full_order_check = false, extend_past_boundary = Some(1.0), structural_damping_g = None), text_signature = "(self, /, flow_angle_deg=0.0, mach=None, curvature_correction=False, mu=None, velocity=None, damping_ratio=0.0, modes=None, beta_max=None, full_order_check=False, extend_past_boundary=1.0, structural_damping_g=None)")]
+    #[pyo3(signature = (flow_angle_deg = 0.0, mach = None, curvature_correction = false, mu = None, velocity = None, damping_ratio = 0.0, modes = None, beta_max = None, full_order_check = false, extend_past_boundary = Some(1.0), structural_damping_g = None, converge = false), text_signature = "(self, /, flow_angle_deg=0.0, mach=None, curvature_correction=False, mu=None, velocity=None, damping_ratio=0.0, modes=None, beta_max=None, full_order_check=False, extend_past_boundary=1.0, structural_damping_g=None, converge=False)")]
     fn flutter<'py>(
         &self,
         py: Python<'py>,
@@ -327,6 +327,7 @@ impl PyModel {
         full_order_check: bool,
         extend_past_boundary: Option<f64>,
         structural_damping_g: Option<f64>,
+        converge: bool,
     ) -> PyResultA<Bound<'py, PyAny>> {
         let req = crate::flutter::Request {
             flow_angle_deg,
@@ -340,6 +341,7 @@ impl PyModel {
             full_order_check,
             extend_past_boundary,
             structural_damping_g,
+            converge,
         };
         crate::flutter::flutter(py, &self.0, &req)
     }
