@@ -172,7 +172,10 @@ fn coalescing_modes_are_those_of_beta_cr_not_of_an_earlier_hump() {
     );
     // The hump's peak is over its part below β_g; the interval's over the whole search.
     let hump = &p.humps.as_ref().unwrap()[0];
-    assert_eq!((hump.modes, hump.beta_onset), (first.modes, first.beta_onset));
+    assert_eq!(
+        (hump.modes, hump.beta_onset),
+        (first.modes, first.beta_onset)
+    );
     assert!(hump.peak_g <= first.peak_g && hump.beta_peak <= p.beta_g.unwrap());
     let critical = all.iter().find(|c| c.beta_onset == beta).unwrap();
     assert_ne!(first.modes, critical.modes);
