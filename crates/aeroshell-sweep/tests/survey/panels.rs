@@ -1,15 +1,17 @@
 //! Simply supported curved panels against the exact double-Fourier solution
 //! (`aeroshell_reference::ritz_panel`: Sanders–Koiter, cross-ply walls, Galerkin over
-//! m = 1…20 per n = 1…12, β_cr the least over n of the first coalescence of strength
-//! at least the core's `min_strength`): 72 panels of the seed's Table 5 AS4
-//! graphite–epoxy (E1 = 21e6, E2 = 1.4e6, G12 = 0.6e6, ν12 = 0.3, ρ = 0.1475e-3),
-//! a = 10 along the flow, layups [0/90]s, [0/90] (B ≠ 0) and [0], h = 0.1 and 0.02,
-//! R = 20 and 200, b = 5, 10, 20; cylindrical (axis along the flow) and doubly curved
-//! with R1 = R2 = R (the reference's constant-curvature metric, A1 = A2 = 1).
+//! m = 1…20 per n = 1…12) by the reference's required-damping march
+//! (`required_damping::panel_required_damping`: β_g the least over n): 72 panels of the
+//! seed's Table 5 AS4 graphite–epoxy (E1 = 21e6, E2 = 1.4e6, G12 = 0.6e6, ν12 = 0.3,
+//! ρ = 0.1475e-3), a = 10 along the flow, layups [0/90]s, [0/90] (B ≠ 0) and [0], h = 0.1
+//! and 0.02, R = 20 and 200, b = 5, 10, 20; cylindrical (axis along the flow) and doubly
+//! curved with R1 = R2 = R (the reference's constant-curvature metric, A1 = A2 = 1); each
+//! on its default mesh, at the survey's g. Asserts every β_g within 0.5 % of the
+//! reference or flagged (`Tally::add`).
 
-use super::{Orthotropic, Tally, floats, run};
-use aeroshell::flutter::FlutterOptions;
-use aeroshell_reference::ritz_panel::{PanelGeom, panel_flutter_at_least};
+use super::{Orthotropic, Tally, floats, reference, run};
+use aeroshell_reference::required_damping::panel_required_damping;
+use aeroshell_reference::ritz_panel::PanelGeom;
 
 /// The seed's Table 5 AS4 graphite–epoxy.
 pub const AS4: Orthotropic = Orthotropic {
@@ -79,23 +81,22 @@ pub fn geometry(spherical: bool, b: f64, r: f64) -> (PanelGeom, &'static str) {
     }
 }
 
-/// Runs the survey, adding its points to `tally`.
-pub fn survey(tally: &mut Tally) {
-    let min_strength = FlutterOptions::default().min_strength;
+/// Runs the survey at structural damping `g`, adding its points to `tally`.
+pub fn survey(tally: &mut Tally, g: f64) {
     for spherical in [false, true] {
         for (name, angles) in &layups() {
             for h in [0.1, 0.02] {
                 let wall = AS4.wall(angles, h);
                 for r in [20.0, 200.0] {
                     let src = case(angles, h, r, spherical, "simply_supported", &WIDTHS);
-                    for p in &run(&src) {
+                    for p in &run(&src, g) {
                         let b = p.params.get("geometry.width").unwrap();
-                        let (g, kind) = geometry(spherical, b, r);
-                        let label = format!("{kind} {name} h {h} R {r} {A}×{b}");
-                        match panel_flutter_at_least(&wall, &g, NMAX, MMAX, min_strength) {
-                            Some((beta, _, _)) => tally.add(&label, p, beta),
-                            None => tally.skip(&label, p),
-                        }
+                        let (geom, kind) = geometry(spherical, b, r);
+                        let reference = reference(p, |beta_max, samples| {
+                            panel_required_damping(&wall, &geom, NMAX, MMAX, g, beta_max, samples)
+                                .map(|(_, boundary)| boundary)
+                        });
+                        tally.add(&format!("{kind} {name} h {h} R {r} {A}×{b}"), p, reference);
                     }
                 }
             }

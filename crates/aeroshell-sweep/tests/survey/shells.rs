@@ -1,18 +1,25 @@
-//! Shells of revolution against the Ritz solution along the generator (exact cos nθ):
-//! 120 cones and cylinders ([0/90/0] T300 and aluminium walls, h = 1.5 mm, generator
-//! 0.3 m, small-end radius 0.15 m, semi-vertex angle 0–75°, n = 1, 2, 3, 5, 8, both ends
-//! simply supported or clamped), each on the default symmetric strip. Where
+//! Shells of revolution against the Ritz solution along the generator (exact cos nθ,
+//! `aeroshell_reference::ritz_shell`, 28 functions per field, the lowest
+//! `trusted_fraction` of its modes trusted as in the core) by the reference's
+//! required-damping march (`required_damping::shell_required_damping`): 120 cones and
+//! cylinders ([0/90/0] T300 and aluminium walls, h = 1.5 mm, generator 0.3 m, small-end
+//! radius 0.15 m, semi-vertex angle 0–75°, n = 1, 2, 3, 5, 8, both ends simply supported
+//! or clamped), each on the default symmetric strip, at the survey's g. Asserts every β_g
+//! within 0.5 % of the reference or flagged (`Tally::add`). Where
 //! `shells::cone_survey_against_ritz` (core) validates the default strip and what the
 //! check takes, this validates the check end to end.
 
-use super::{Tally, floats, run};
+use super::{Tally, floats, reference, run};
+use aeroshell::flutter::FlutterOptions;
 use aeroshell_reference::Wall;
-use aeroshell_reference::ritz_shell::{ShellGeom, shell_flutter};
+use aeroshell_reference::required_damping::shell_required_damping;
+use aeroshell_reference::ritz_shell::ShellGeom;
 
 /// Semi-vertex angles (degrees) and wave numbers of the survey.
 const ALPHAS: [f64; 6] = [0.0, 15.0, 30.0, 45.0, 60.0, 75.0];
 const NS: [usize; 5] = [1, 2, 3, 5, 8];
-/// Ritz terms per displacement (β_cr converged to < 1e-5 by 28: `converged_in_terms`).
+/// Ritz terms per displacement (the first coalescence converged to < 1e-5 by 28:
+/// `converged_in_terms`).
 const TERMS: usize = 28;
 
 /// One wall: its `[materials]`/`[laminate]` TOML and the Ritz reference's wall.
@@ -83,11 +90,12 @@ n = [{ns}]
     )
 }
 
-/// Runs the survey, adding its points to `tally`.
-pub fn survey(tally: &mut Tally) {
+/// Runs the survey at structural damping `g`, adding its points to `tally`.
+pub fn survey(tally: &mut Tally, g: f64) {
+    let trusted = FlutterOptions::default().trusted_fraction;
     for wall in &walls() {
         for (edges, clamped) in [("simply_supported", false), ("clamped", true)] {
-            for p in &run(&case(wall, edges)) {
+            for p in &run(&case(wall, edges), g) {
                 let alpha = p.params.get("geometry.semi_vertex_deg").unwrap();
                 let n = p.params.get("n").unwrap() as usize;
                 let geom = ShellGeom {
@@ -96,11 +104,16 @@ pub fn survey(tally: &mut Tally) {
                     semi_vertex_deg: alpha,
                     clamped,
                 };
-                let label = format!("{} {edges} {alpha}° n = {n}", wall.name);
-                match shell_flutter(&wall.wall, &geom, n, TERMS) {
-                    Some(c) => tally.add(&label, p, c.beta),
-                    None => tally.skip(&label, p),
-                }
+                let reference = reference(p, |beta_max, samples| {
+                    shell_required_damping(
+                        &wall.wall, &geom, n, TERMS, trusted, g, beta_max, samples,
+                    )
+                });
+                tally.add(
+                    &format!("{} {edges} {alpha}° n = {n}", wall.name),
+                    p,
+                    reference,
+                );
             }
         }
     }
