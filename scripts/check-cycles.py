@@ -34,16 +34,10 @@ RUST_CRATES = ["crates/aeroshell/src", "crates/aeroshell-sweep/src",
                "crates/aeroshell-py/src", "crates/aeroshell-reference/src"]
 PY_PACKAGES = ["python/aeroshell"]
 
-# Cycles that exist today and are being removed by the refactors of issue 21 (to be
-# removed: delete each entry when its cycle is gone). A cycle passes only when all of its
-# modules lie within one entry, so any new cycle, or a known one growing, fails.
-KNOWN_CYCLES = {
-    "crates/aeroshell-sweep/src": [
-        ["case", "case::aero", "case::boundary", "case::check", "case::geometry",
-         "case::model", "case::sweep", "model", "plan"],
-        ["output", "output::partial", "run"],
-    ],
-}
+# Cycles tolerated while a refactor removes them, by src tree: lists of module names
+# (delete each entry when its cycle is gone). A cycle passes only when all of its modules
+# lie within one entry, so any new cycle, or a known one growing, fails.
+KNOWN_CYCLES = {}
 
 # Comments (block comments unnested), raw/byte/plain strings, char literals ('a' but not 'a).
 LEXEME = re.compile(r"""//[^\n]*|/\*.*?\*/|(?<!\w)b?r(\#*)".*?"\1|(?<!\w)b?"(?:\\.|[^"\\])*"

@@ -16,6 +16,7 @@ mod laminate;
 mod material;
 mod model;
 mod order;
+pub mod plan;
 mod sweep;
 mod sweep_serde;
 #[cfg(test)]
@@ -29,6 +30,7 @@ pub use geometry::{GeometryKind, GeometrySpec};
 pub use laminate::{LaminateSpec, PlySpec};
 pub use material::MaterialSpec;
 pub use model::{CircumferentialModel, MeshSpec, ModesSpec, ShellSpec};
+pub use plan::{Point, minimize_groups, plan};
 pub use sweep::{
     MAX_POINTS, SweepAxis, SweepSpec, SweepValue, SweepValues, display_key, parse_range,
 };
@@ -108,7 +110,7 @@ pub struct Case {
     /// The flutter criterion (optional).
     #[serde(default)]
     pub flutter: FlutterSpec,
-    /// Swept keys; expanded by [`crate::plan::plan`].
+    /// Swept keys; expanded by [`plan()`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sweep: Option<SweepSpec>,
     /// Reference results for regression.
@@ -153,7 +155,7 @@ impl Case {
     pub fn validate(&self) -> Result<(), CaseError> {
         match self.sweep {
             None => self.validate_point(),
-            Some(_) => crate::plan::plan(self).map(drop),
+            Some(_) => plan(self).map(drop),
         }
     }
 
@@ -184,7 +186,7 @@ impl Case {
         // formulation.md: the symmetric strip is right only with flow along the generator.
         let psi = self.aero.flow_angle_deg;
         if kind.is_revolution()
-            && !crate::model::circumferential(self.shell.model()).takes_flow_angle(psi)
+            && !aeroshell::CircumferentialModel::from(self.shell.model()).takes_flow_angle(psi)
         {
             return Err(check::invalid(
                 "aero.flow_angle_deg",

@@ -1,7 +1,7 @@
 //! `sweep.minimize`: per combination of the other swept values, the value of the last
 //! swept key (e.g. n) that minimises each listed quantity (the seed's Figs. 8–12a).
 
-use crate::plan::{Point, minimize_groups};
+use crate::case::{Point, minimize_groups};
 use crate::record::{Param, Params, PointRecord};
 use serde::Serialize;
 
@@ -97,8 +97,8 @@ pub fn critical(
 mod tests {
     use super::*;
     use crate::case::Case;
+    use crate::case::plan;
     use crate::case::testing::CONE;
-    use crate::plan::plan;
     use crate::record::tests::blank;
 
     #[test]

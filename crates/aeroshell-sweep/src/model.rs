@@ -2,9 +2,7 @@
 //! model options, flow and flutter options. Absent mesh sizes and mode counts stay `None`
 //! so that the core picks its converged defaults.
 
-use crate::case::{
-    AeroDamping, Case, CaseError, CircumferentialModel, Edge, EdgeCondition, GeometryKind,
-};
+use crate::case::{AeroDamping, Case, CaseError, Edge, EdgeCondition, GeometryKind};
 use aeroshell::eigen::EigenOptions;
 use aeroshell::flutter::{self, Flow, FlutterOptions};
 use aeroshell::laminate::Laminate;
@@ -109,22 +107,13 @@ pub fn boundary(case: &Case) -> Result<Boundary, CaseError> {
     })
 }
 
-/// The core circumferential model.
-pub fn circumferential(m: CircumferentialModel) -> aeroshell::CircumferentialModel {
-    match m {
-        CircumferentialModel::SymmetricStrip => aeroshell::CircumferentialModel::SymmetricStrip,
-        CircumferentialModel::CyclicStrip => aeroshell::CircumferentialModel::CyclicStrip,
-        CircumferentialModel::Full => aeroshell::CircumferentialModel::Full,
-    }
-}
-
 /// Mesh, n and circumferential model; `None` keeps the core default.
 pub fn model_options(case: &Case) -> ModelOptions {
     ModelOptions {
         nx: case.mesh.nx.map(|v| v as usize),
         ny: case.mesh.ny.map(|v| v as usize),
         n: case.shell.n.map(|v| v as usize),
-        circumferential: circumferential(case.shell.model()),
+        circumferential: case.shell.model().into(),
         quadrature: None,
         memory_limit: None,
     }
@@ -165,8 +154,8 @@ pub fn flutter_options(case: &Case) -> FlutterOptions {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::case::plan;
     use crate::case::testing::{CONE, PLATE};
-    use crate::plan::plan;
 
     #[test]
     fn plate_maps_to_core_inputs() {

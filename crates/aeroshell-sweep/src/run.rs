@@ -5,7 +5,7 @@
 //! [`run_case_checkpointed`] also saves the finished points as it goes
 //! ([`crate::output::partial`]) and can resume an interrupted run from them.
 
-use crate::case::{Case, CaseError, check::invalid};
+use crate::case::{Case, CaseError, Point, check::invalid, plan};
 use crate::critical::CriticalRecord;
 use crate::critical::critical;
 use crate::detail::{DETAIL_POINTS, PointDetail};
@@ -13,11 +13,10 @@ use crate::output::partial::{
     PartialHeader, parse_record, read_partial, record_line, write_partial,
 };
 use crate::output::{DetailFile, PARTIAL_FILE, write_detail_files};
-use crate::plan::{Point, plan};
 use crate::record::{Param, Params, PointRecord};
+pub use crate::results::RunOutput;
 use crate::solve::{Outcome, integer_keys, solve_points};
 use indicatif::{ProgressBar, ProgressStyle};
-use serde::Serialize;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -29,24 +28,6 @@ pub struct RunOptions {
     pub threads: Option<usize>,
     /// Show a progress bar on stderr.
     pub progress: bool,
-}
-
-/// The results of a case: `results.json` is this object.
-#[derive(Debug, Clone, Serialize)]
-pub struct RunOutput {
-    /// The case as read, defaults filled in.
-    #[serde(rename = "case")]
-    pub case_json: serde_json::Value,
-    /// One record per point, in sweep order.
-    pub points: Vec<PointRecord>,
-    /// The `minimize` results (empty without `sweep.minimize`).
-    pub critical: Vec<CriticalRecord>,
-    /// Swept keys in file order (the last varies fastest).
-    #[serde(skip)]
-    pub sweep_keys: Vec<String>,
-    /// Loci and mode shapes of a few points (see [`DETAIL_POINTS`]), by index.
-    #[serde(skip)]
-    pub details: Vec<PointDetail>,
 }
 
 /// Where a run keeps its finished points, and whether it starts from them.

@@ -3,11 +3,10 @@
 //! bases ([`FlutterBases`]), each basis computed once on first use and shared by the
 //! points.
 
-use crate::case::{Case, CaseError};
+use crate::case::{Case, CaseError, Point};
 use crate::detail::{DIAGRAM_EXTENSION, PointDetail};
 use crate::model;
 use crate::nondim::Scales;
-use crate::plan::Point;
 use crate::record::{BoundaryNames, MeshStepRecord, Param, Params, PointRecord, PointSetup};
 use crate::shapes::ShapeField;
 use aeroshell::flutter::{FlutterBases, FlutterOptions};

@@ -4,7 +4,7 @@
 //! warnings), λ of static divergence where any point has one, and the status; then the
 //! critical points.
 
-use crate::run::RunOutput;
+use crate::results::RunOutput;
 use std::fmt::Write;
 
 fn num(v: Option<f64>) -> String {

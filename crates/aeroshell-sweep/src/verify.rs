@@ -10,7 +10,7 @@
 
 use crate::case::ExpectedSpec;
 use crate::record::PointRecord;
-use crate::run::RunOutput;
+use crate::results::RunOutput;
 
 /// One comparison.
 #[derive(Debug, Clone, PartialEq)]

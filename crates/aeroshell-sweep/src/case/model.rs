@@ -77,6 +77,16 @@ pub enum CircumferentialModel {
     Full,
 }
 
+impl From<CircumferentialModel> for aeroshell::CircumferentialModel {
+    fn from(m: CircumferentialModel) -> Self {
+        match m {
+            CircumferentialModel::SymmetricStrip => Self::SymmetricStrip,
+            CircumferentialModel::CyclicStrip => Self::CyclicStrip,
+            CircumferentialModel::Full => Self::Full,
+        }
+    }
+}
+
 impl CircumferentialModel {
     /// The name as written in a case file.
     pub fn name(self) -> &'static str {

@@ -2,7 +2,7 @@
 //! results; lists are joined with `;`, missing values are empty.
 
 use crate::record::PointRecord;
-use crate::run::RunOutput;
+use crate::results::RunOutput;
 
 /// Result columns after the swept keys.
 const COLUMNS: [&str; 34] = [

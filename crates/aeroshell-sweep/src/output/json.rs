@@ -1,6 +1,6 @@
 //! `results.json`: `{ "case": …, "points": […], "critical": […] }`, pretty-printed.
 
-use crate::run::RunOutput;
+use crate::results::RunOutput;
 
 /// The JSON text of a run.
 pub fn to_json(out: &RunOutput) -> std::io::Result<String> {

@@ -15,7 +15,7 @@ pub use svg::{coalescence_svg, curve_svgs, vg_svgs};
 pub use vtu::to_vtu;
 
 use crate::detail::PointDetail;
-use crate::run::RunOutput;
+use crate::results::RunOutput;
 use std::io;
 use std::path::{Path, PathBuf};
 

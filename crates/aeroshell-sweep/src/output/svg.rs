@@ -5,7 +5,7 @@
 
 use crate::detail::PointDetail;
 use crate::record::PointRecord;
-use crate::run::RunOutput;
+use crate::results::RunOutput;
 use plotters::prelude::*;
 use std::io;
 

@@ -2,8 +2,8 @@
 //! order with the last key varying fastest. Each point is the base case with its values set
 //! by dotted path and read again, so every rule applies to the swept values.
 
-use crate::case::check::invalid;
-use crate::case::{Case, CaseError, MAX_POINTS, SweepAxis, SweepValue, display_key};
+use super::check::invalid;
+use super::{Case, CaseError, MAX_POINTS, SweepAxis, SweepValue, display_key};
 use std::collections::HashMap;
 use toml::{Table, Value};
 
@@ -91,7 +91,7 @@ pub fn plan(case: &Case) -> Result<Vec<Point>, CaseError> {
 }
 
 /// Point indices grouped by every swept value except that of `over` (normally the last
-/// swept key, [`crate::case::SweepSpec::minimize_over`]), groups in order of first appearance.
+/// swept key, [`super::SweepSpec::minimize_over`]), groups in order of first appearance.
 pub fn minimize_groups(points: &[Point], over: &str) -> Vec<Vec<usize>> {
     let mut groups: Vec<Vec<usize>> = Vec::new();
     let mut seen: HashMap<Vec<(&str, u64)>, usize> = HashMap::new();
