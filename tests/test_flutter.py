@@ -188,3 +188,19 @@ def test_reprs_are_one_screen(ss_result: ae.FlutterResult) -> None:
     pd = pytest.importorskip("pandas")
     table = ss_result.to_pandas()
     assert isinstance(table, pd.DataFrame) and len(table) == len(ss_result.coalescences)
+
+
+def test_defaults_come_from_the_core(ss_result: ae.FlutterResult) -> None:
+    """The Python signature's defaults are the core's (read from Rust at import), and the
+    native signature states the same (``stubtest`` holds the stub to it)."""
+    import inspect
+
+    from aeroshell import _native
+
+    d = _native.flutter_defaults()
+    py = inspect.signature(ae.Model.flutter).parameters
+    assert py["extend_past_boundary"].default == d["extend_past_boundary"]
+    native = inspect.signature(_native.Model.flutter).parameters
+    assert native["extend_past_boundary"].default == d["extend_past_boundary"]
+    assert ss_result.structural_damping_g == d["structural_damping_g"]
+    assert d["min_modes"] <= d["max_modes"] and 0 < d["mesh_tolerance"] < 0.1

@@ -17,6 +17,7 @@ __all__ = [
     "Model",
     "Case",
     "run_case",
+    "flutter_defaults",
     "_raise_error",
     "AeroshellError",
     "InputError",
@@ -206,6 +207,7 @@ class Case:
     def flutter_kwargs(self) -> list[tuple[str, float | None]]: ...
     def __getnewargs__(self) -> tuple[str]: ...
 
+def flutter_defaults() -> dict[str, Any]: ...
 def run_case(
     case: Case, threads: int | None = None, progress: bool = False, structural_damping_g: float | None = None
 ) -> str: ...

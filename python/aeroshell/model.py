@@ -25,6 +25,10 @@ __all__ = ["Case", "CaseLike", "Matrices", "Model"]
 CircumferentialModel = Literal["symmetric_strip", "cyclic_strip", "full"]
 
 
+#: The core's defaults of the flutter search and the mesh study (read from Rust, not
+#: retyped): ``structural_damping_g``, ``extend_past_boundary``, ``min_modes``, …
+_FLUTTER_DEFAULTS: dict[str, Any] = _native.flutter_defaults()
+
 class Matrices(NamedTuple):
     """The assembled operators of M q̈ + μ Ca q̇ + (K + β Ka) q = 0 on the free DOFs.
 
@@ -280,7 +284,7 @@ class Model:
         modes: int | None = None,
         beta_max: float | None = None,
         full_order_check: bool = False,
-        extend_past_boundary: float | None = 1.0,
+        extend_past_boundary: float | None = _FLUTTER_DEFAULTS["extend_past_boundary"],
         structural_damping_g: float | None = None,
         converge: bool | None = None,
     ) -> FlutterResult:

@@ -29,8 +29,8 @@ pub(crate) fn model_of(case: &Case) -> Result<Model, Error> {
             message: "sweep: a model is one analysis; this case has a [sweep] (use run_case, or Case.points() for the point cases)".into(),
         });
     }
-    let (geometry, laminate, boundary, options, _, _) = aeroshell_sweep::model::build(case)?;
-    Ok(Model::new(geometry, laminate, boundary, options)?)
+    let c = aeroshell_sweep::model::build(case)?;
+    Ok(Model::new(c.geometry, c.laminate, c.boundary, c.model)?)
 }
 
 /// Every point of `case`, solved in parallel: the JSON of the CLI's results.json.

@@ -67,6 +67,29 @@ mod _native {
         })?)
     }
 
+    /// The defaults of the flutter search (`aeroshell::flutter::FlutterOptions`) and the
+    /// mesh study (`aeroshell::study::StudyOptions`), for the Python package to read
+    /// rather than retype: `structural_damping_g` (undamped flow; 0 with damping),
+    /// `extend_past_boundary`, `min_modes`, `max_modes`, `mode_tolerance`,
+    /// `refine_tolerance`, `trusted_fraction`, `mesh_tolerance`, `mesh_refinements`.
+    #[pyfunction]
+    fn flutter_defaults(py: Python<'_>) -> PyResultA<Bound<'_, PyAny>> {
+        let f = aeroshell::flutter::FlutterOptions::default();
+        let s = aeroshell::study::StudyOptions::default();
+        let v = serde_json::json!({
+            "structural_damping_g": aeroshell::flutter::DEFAULT_STRUCTURAL_DAMPING_G,
+            "extend_past_boundary": f.extend_past_boundary,
+            "min_modes": f.min_modes,
+            "max_modes": f.max_modes,
+            "mode_tolerance": f.mode_tolerance,
+            "refine_tolerance": f.refine_tolerance,
+            "trusted_fraction": f.trusted_fraction,
+            "mesh_tolerance": s.tolerance,
+            "mesh_refinements": s.refinements,
+        });
+        Ok(crate::convert::to_py(py, &v)?)
+    }
+
     /// Raises the exception an error of `kind` maps to (tests of the error mapping):
     /// invalid, layup, unconstrained, eigen, linalg, too_large, case_parse, case_sweep,
     /// case_io, panic.

@@ -312,7 +312,7 @@ impl PyModel {
     }
 
     /// Flutter boundary; see `aeroshell.Model.flutter`. Returns plain data (dict).
-    #[pyo3(signature = (flow_angle_deg = 0.0, mach = None, curvature_correction = false, mu = None, velocity = None, damping_ratio = 0.0, modes = None, beta_max = None, full_order_check = false, extend_past_boundary = Some(1.0), structural_damping_g = None, converge = false), text_signature = "(self, /, flow_angle_deg=0.0, mach=None, curvature_correction=False, mu=None, velocity=None, damping_ratio=0.0, modes=None, beta_max=None, full_order_check=False, extend_past_boundary=1.0, structural_damping_g=None, converge=False)")]
+    #[pyo3(signature = (flow_angle_deg = 0.0, mach = None, curvature_correction = false, mu = None, velocity = None, damping_ratio = 0.0, modes = None, beta_max = None, full_order_check = false, extend_past_boundary = aeroshell::flutter::FlutterOptions::default().extend_past_boundary, structural_damping_g = None, converge = false), text_signature = "(self, /, flow_angle_deg=0.0, mach=None, curvature_correction=False, mu=None, velocity=None, damping_ratio=0.0, modes=None, beta_max=None, full_order_check=False, extend_past_boundary=1.0, structural_damping_g=None, converge=False)")]
     fn flutter<'py>(
         &self,
         py: Python<'py>,
