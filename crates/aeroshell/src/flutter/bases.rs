@@ -49,29 +49,101 @@ fn loop_options(model: &Model, opts: &FlutterOptions) -> FlutterOptions {
 /// basis (modes, eigen diagnostics and flow-independent projections) is computed once,
 /// on first use, and shared by every flow searched on it, also across threads. On the
 /// sparse path a basis extends the one below it ([`Model::modes_extending`]): only the
-/// new modes are converged, the earlier ones are kept (β_cr moves by round-off only:
-/// ≤ 7e-10 relative refined to 1e-11 on the Fig. 8 points; at the default 1e-6
-/// refinement the bisection itself can land up to 6e-7 apart).
+/// new modes are converged, the earlier ones are kept, so β_cr moves by round-off of
+/// the modes only (below the default refine tolerance).
 pub struct FlutterBases<'m> {
     model: &'m Model,
     opts: FlutterOptions,
-    sizes: Vec<usize>,
+    sizes: Vec<BasisSize>,
     bases: Vec<OnceLock<Result<Basis>>>,
 }
 
-/// Placeholder size of a strip basis sized from the one below it: enough modes for the
-/// loop's next count above the kept ones at the share kept so far (+ 8), at most
-/// [`STRIP_MAX_FACTOR`] × `max_modes` and the DOFs.
-const STRIP_SIZE: usize = 0;
-/// Strip bases beyond 2 × `max_modes` at most.
-const STRIP_EXTENSIONS: usize = 3;
-/// A strip basis holds at most this many × `max_modes` modes (the cost of the growth:
-/// Fig. 8's 250 points 26 s → 45 s on 2 threads, mesh check off; 38 of its 47
-/// mode-count-unconverged points converge).
-const STRIP_MAX_FACTOR: usize = 4;
+/// Growth of the natural-mode bases of [`FlutterBases`] (all counts of modes, or
+/// factors on them).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct BasisOptions {
+    /// The first basis of the ladder is the mode-count loop's count of this index
+    /// (0-based), the next ones every other count after it, so that each basis ends on a
+    /// count of the loop (3: 27, 60, 120 modes by default).
+    pub first_rung: usize,
+    /// [`BasisOptions::first_rung`] of a strip on the sparse path. A strip keeps only
+    /// 15–28 % of its modes (the rest are the harmonics 0, 2n, 3n, …), and the Lanczos
+    /// needs about count + 230 vectors whatever the count (the clustered tail), so it
+    /// starts higher (5: 120, 240 modes by default).
+    pub strip_first_rung: usize,
+    /// A strip computes this many × the modes its loop counts, so that enough n-wave
+    /// modes remain once the other harmonics are left out.
+    pub strip_factor: usize,
+    /// At most this many strip bases follow the ladder, each sized from the one below it
+    /// ([`BasisSize::FromBelow`]), while the loop has not converged and fewer than
+    /// `max_modes` modes are kept.
+    pub strip_extensions: usize,
+    /// A strip basis holds at most this many × `max_modes` modes (and the DOFs): the
+    /// bound on the cost of the growth.
+    pub strip_max_factor: usize,
+    /// Modes added to a size scaled from the share kept so far (its estimate is that of
+    /// the basis below, which may keep a smaller share).
+    pub size_margin: usize,
+    /// With a fixed count that the natural modes do not yet hold, the next basis has at
+    /// least this many × the modes of the last.
+    pub min_growth: usize,
+    /// The same when the last basis kept no mode to scale from.
+    pub blind_growth: usize,
+}
 
-/// Largest residual of a basis whose modes the next basis is built on (deflated
-/// from its Lanczos); the sparse path's pairs come out ≈ 1e-11…1e-9.
+impl Default for BasisOptions {
+    fn default() -> Self {
+        Self {
+            first_rung: 3,
+            strip_first_rung: 5,
+            strip_factor: 2,
+            strip_extensions: 3,
+            strip_max_factor: 4,
+            size_margin: 8,
+            min_growth: 2,
+            blind_growth: 4,
+        }
+    }
+}
+
+impl BasisOptions {
+    /// Checks the knobs: the factors at least 1 (`min_growth` and `blind_growth` at
+    /// least 2, so that a basis that falls short grows).
+    pub fn validate(&self) -> Result<()> {
+        for (key, v, min) in [
+            ("strip_factor", self.strip_factor, 1),
+            ("strip_max_factor", self.strip_max_factor, 1),
+            ("min_growth", self.min_growth, 2),
+            ("blind_growth", self.blind_growth, 2),
+        ] {
+            if v < min {
+                return Err(Error::invalid(
+                    format!("flutter.basis.{key}"),
+                    v,
+                    format!(">= {min}"),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The size of one basis of the ladder.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum BasisSize {
+    /// This many natural modes.
+    Count(usize),
+    /// A strip basis sized from the one below it: enough modes for the loop's next
+    /// count above the kept ones at the share kept so far (+ `size_margin`), at most
+    /// `strip_max_factor` × `max_modes` and the DOFs.
+    FromBelow,
+}
+
+/// Largest residual of a basis whose modes the next basis is built on (deflated from
+/// its Lanczos): a deflated pair's error stays in the extended basis, so it must be
+/// well below the eigen-solver's tolerance; the sparse path's pairs come out
+/// ≈ 1e-11…1e-9.
 const EXTEND_MAX_RESIDUAL: f64 = 1e-8;
 
 /// One basis of [`FlutterBases`].
@@ -94,19 +166,16 @@ impl<'m> FlutterBases<'m> {
                 format!("in 1..={} (the number of free DOFs)", model.dofs()),
             ));
         }
-        // A strip of n waves also carries other harmonics, which the basis leaves out:
-        // compute twice as many modes so that enough n-wave modes remain.
+        // A strip of n waves also carries other harmonics, which the basis leaves out.
         let strip = is_strip(model);
         let opts = &loop_options(model, opts);
-        let factor = if strip { 2 } else { 1 };
+        let b = &opts.basis;
+        let factor = if strip { b.strip_factor } else { 1 };
         let limit = (opts.modes.unwrap_or(opts.max_modes) * factor).min(model.dofs());
-        // Every other count of the mode-count loop from the fourth on (27, 60, 120 by
-        // default; × 2 on a strip), so that each basis ends on a count of the loop.
         // Where the largest basis goes dense on a system above the always-dense size, the
         // tridiagonalisation of the whole system dominates and the cost hardly depends on
-        // the count (6 × 6 plate, 388 DOFs: 27 modes 12.9 ms, 120 modes 17.5 ms): one
-        // basis of the largest size replaces the ladder. Below it the count matters
-        // (1 × 10 strip, 124 DOFs: 1.25, 3.2, 5.4 ms for 27, 54, 120) and the ladder stays.
+        // the count: one basis of the largest size replaces the ladder. Below it the
+        // count matters and the ladder stays.
         let n = model.dofs();
         let dense = n > opts.eigen.dense_limit
             && match opts.eigen.method {
@@ -116,20 +185,13 @@ impl<'m> FlutterBases<'m> {
                     crate::eigen::auto_dense(n, limit, opts.eigen.dense_limit)
                 }
             };
-        // A strip on the sparse path starts one rung higher (120, 240): it keeps only
-        // 15–28 % of its modes (the rest are the harmonics 0, 2n, 3n, …), so 54 modes
-        // held 15 n-wave modes where most points need 18–27, and the Lanczos needs
-        // ≈ count + 230 vectors whatever the count (the clustered tail), so 54 fresh
-        // (45 ms) and the extension to 120 (60 ms) cost more than 120 fresh (75 ms;
-        // 976-DOF strip, one core). Seed Figs. 8 and 10 at θ = 0, 40, 80° (114 strip
-        // models, one thread): 28.5 → 22.6 s, β_cr within 2.5e-4 (the loop's 1e-3),
-        // the same points converged.
+        // A strip on the sparse path starts higher ([`BasisOptions::strip_first_rung`]).
         let skip = if strip && n > opts.eigen.dense_limit {
-            5
+            b.strip_first_rung
         } else {
-            3
+            b.first_rung
         };
-        let mut sizes: Vec<usize> = if opts.modes.is_some() || dense {
+        let mut counts: Vec<usize> = if opts.modes.is_some() || dense {
             Vec::new()
         } else {
             count::mode_counts(opts, usize::MAX)
@@ -139,16 +201,19 @@ impl<'m> FlutterBases<'m> {
                 .map(|c| (c * factor).min(limit))
                 .collect()
         };
-        sizes.push(limit);
-        sizes.extend(count::extension_counts(opts, n));
-        sizes.dedup();
+        counts.push(limit);
+        counts.extend(count::extension_counts(opts, n));
+        counts.dedup();
+        let mut sizes: Vec<BasisSize> = counts.into_iter().map(BasisSize::Count).collect();
         // A strip whose other harmonics crowd its spectrum keeps fewer than `max_modes`
-        // of even 2 × `max_modes` modes (a 60° cone at n = 2: 23 of 240 on a 16-element
-        // symmetric strip, 14 on a 64-element cyclic one, its β_cr still moving by 20 %
-        // a step): while its loop has not converged, larger bases follow, each sized by
-        // the share kept so far ([`STRIP_SIZE`]).
+        // of even 2 × `max_modes` modes (a 60° cone at n = 2 keeps 23 of 240 on a
+        // 16-element symmetric strip): while its loop has not converged, larger bases
+        // follow, each sized by the share kept so far ([`BasisSize::FromBelow`]).
         if strip && opts.modes.is_none() {
-            sizes.extend([STRIP_SIZE; STRIP_EXTENSIONS]);
+            sizes.extend(std::iter::repeat_n(
+                BasisSize::FromBelow,
+                b.strip_extensions,
+            ));
         }
         Ok(Self {
             model,
@@ -166,19 +231,20 @@ impl<'m> FlutterBases<'m> {
                     0 => None,
                     _ => self.basis(k - 1).ok().map(|b| (&b.modes, &b.info)),
                 };
-                // (A strip size follows a basis below it: sizes[0] is a number.)
+                // (A strip size follows a basis below it: sizes[0] is a count.)
                 let count = match self.sizes[k] {
-                    STRIP_SIZE => self.strip_size(self.basis(k - 1)?),
-                    s => s,
+                    BasisSize::FromBelow => self.strip_size(self.basis(k - 1)?),
+                    BasisSize::Count(s) => s,
                 };
                 let (mut modes, mut info) = self.natural_modes(count, prior)?;
                 let mut modal = ModalBasis::new(self.model, &modes);
                 // A fixed count on a strip means that many n-wave modes: while the
                 // natural modes hold fewer (the other harmonics are left out), compute
-                // more, scaled by the share kept so far (a [0/±45/90]s strip kept 4 of
+                // more, scaled by the share kept so far (a [0/±45/90]s strip keeps 4 of
                 // its first 24). Fewer than 2 kept is the same shortfall.
                 if let Some(want) = self.opts.modes {
                     let dofs = self.model.dofs();
+                    let bo = &self.opts.basis;
                     loop {
                         let kept = match &modal {
                             Ok(b) => b.len(),
@@ -189,10 +255,10 @@ impl<'m> FlutterBases<'m> {
                             break;
                         }
                         let next = match kept {
-                            0 => 4 * modes.len(),
-                            _ => (modes.len() * want).div_ceil(kept) + 8,
+                            0 => bo.blind_growth * modes.len(),
+                            _ => (modes.len() * want).div_ceil(kept) + bo.size_margin,
                         };
-                        let next = next.max(2 * modes.len()).min(dofs);
+                        let next = next.max(bo.min_growth * modes.len()).min(dofs);
                         (modes, info) = self.natural_modes(next, Some((&modes, &info)))?;
                         modal = ModalBasis::new(self.model, &modes);
                     }
@@ -204,39 +270,38 @@ impl<'m> FlutterBases<'m> {
             .map_err(Clone::clone)
     }
 
-    /// The size of a strip basis following `below` ([`STRIP_SIZE`]).
+    /// The size of a strip basis following `below` ([`BasisSize::FromBelow`]).
     fn strip_size(&self, below: &Basis) -> usize {
         let (computed, kept) = (below.modes.len(), below.modal.len().max(1));
         let target = count::mode_counts(&self.opts, usize::MAX)
             .into_iter()
             .find(|&c| c > kept)
             .unwrap_or(self.opts.max_modes);
-        ((computed * target).div_ceil(kept) + 8).min(self.strip_cap())
+        ((computed * target).div_ceil(kept) + self.opts.basis.size_margin).min(self.strip_cap())
     }
 
-    /// The most modes a strip basis holds ([`STRIP_MAX_FACTOR`], the DOFs).
+    /// The most modes a strip basis holds ([`BasisOptions::strip_max_factor`], the DOFs).
     fn strip_cap(&self) -> usize {
-        (STRIP_MAX_FACTOR * self.opts.max_modes).min(self.model.dofs())
+        (self.opts.basis.strip_max_factor * self.opts.max_modes).min(self.model.dofs())
     }
 
     /// Whether the loop may go on from basis `k`: a next size exists, and a strip's
-    /// next basis ([`STRIP_SIZE`]) is needed (fewer than `max_modes` kept) and possible
-    /// (fewer modes than its cap).
+    /// next basis ([`BasisSize::FromBelow`]) is needed (fewer than `max_modes` kept) and
+    /// possible (fewer modes than its cap).
     fn has_next(&self, k: usize, b: &Basis) -> bool {
         match self.sizes.get(k + 1) {
             None => false,
-            Some(&STRIP_SIZE) => {
+            Some(BasisSize::FromBelow) => {
                 b.modal.len() < self.opts.max_modes && b.modes.len() < self.strip_cap()
             }
-            Some(_) => true,
+            Some(BasisSize::Count(_)) => true,
         }
     }
 
     /// The lowest `count` natural modes, extending `prior` (an earlier basis of this
-    /// model) when it came from the sparse path accurately enough to be deflated
-    /// (its modes are kept, only the new ones converge: 240 modes of a 976-DOF strip
-    /// 290 → 125 ms; seed Fig. 8 shell study (75 strip points, 1 thread) 20.2–21.0 →
-    /// 15.4–15.9 s); a fresh solve otherwise.
+    /// model) when it came from the sparse path accurately enough to be deflated (its
+    /// modes are kept, only the new ones converge: the cost of a basis is that of its
+    /// new modes); a fresh solve otherwise.
     fn natural_modes(
         &self,
         count: usize,
@@ -316,8 +381,8 @@ impl<'m> FlutterBases<'m> {
                         extend_past_boundary,
                     )?;
                     r.info.basis_error = Some(match self.sizes[k] {
-                        STRIP_SIZE => format!("larger strip basis not computed: {e}"),
-                        s => format!("basis of {s} modes not computed: {e}"),
+                        BasisSize::FromBelow => format!("larger strip basis not computed: {e}"),
+                        BasisSize::Count(s) => format!("basis of {s} modes not computed: {e}"),
                     });
                     return Ok(r);
                 }

@@ -13,6 +13,15 @@ use crate::error::{Error, Result};
 use crate::model::Model;
 use faer::{Mat, c64};
 
+/// Each count of the loop up to `max_modes` adds half the last, at least this many
+/// modes (8, 12, 18, 27, 40, 60, 90, 120 by default): three agreeing counts then span
+/// ≈ 2.25× in modes ([`agree`]).
+const COUNT_MIN_STEP: usize = 4;
+
+/// The search limit without `beta_max` is this × max ω² / ‖K̄a‖₂: well past any
+/// coalescence of the basis, where the aerodynamic term dominates the spectrum.
+const LIMIT_FACTOR: f64 = 4.0;
+
 /// The counts of the loop beyond `max_modes` (a plate or panel that has not converged
 /// there): 1.5 × the last, up to `extended_max_modes` or the `available` modes.
 pub(super) fn extension_counts(opts: &FlutterOptions, available: usize) -> Vec<usize> {
@@ -35,7 +44,7 @@ pub(super) fn mode_counts(opts: &FlutterOptions, available: usize) -> Vec<usize>
     let mut n = opts.min_modes.max(2);
     while n < opts.max_modes.min(available) {
         v.push(n);
-        n += (n / 2).max(4);
+        n += (n / 2).max(COUNT_MIN_STEP);
     }
     v.push(opts.max_modes.min(available));
     v.dedup();
@@ -103,8 +112,7 @@ pub(super) struct CountLoop {
     beta_max: f64,
 }
 
-/// The search limit: `opts.beta_max`, or 4 max ω² / ‖K̄a‖₂ (well past any coalescence
-/// of the basis: the aerodynamic term then dominates the spectrum).
+/// The search limit: `opts.beta_max`, or [`LIMIT_FACTOR`] max ω² / ‖K̄a‖₂.
 fn search_limit(red: &Reduced, opts: &FlutterOptions) -> Result<f64> {
     match opts.beta_max {
         Some(b) => crate::error::positive("aero.beta_max", b),
@@ -118,7 +126,7 @@ fn search_limit(red: &Reduced, opts: &FlutterOptions) -> Result<f64> {
                     "a flow that does work on the modes",
                 ));
             }
-            Ok(4.0 * wmax / kn)
+            Ok(LIMIT_FACTOR * wmax / kn)
         }
     }
 }
@@ -159,9 +167,8 @@ fn verification_count(counts: &[usize], n: usize, max_modes: usize) -> Option<us
 /// 21–22 needs 33 modes): with [`Verify::Doubled`] the agreement at n is settled only by
 /// a count of at least 2n (at most `max_modes`; from `max_modes` on an agreement stands;
 /// the counts between are skipped) that agrees with it; one that does not goes on as a
-/// new count of the loop. The seed's Fig. 19 panel at ψ = 30°
-/// agreed at 27 modes on 0.0997 (modes 3–4) while 60 modes hold modes 21–22 at 0.0705
-/// (strength 1.9e-4; the curved-panel Ritz, 90 modes: 0.0706).
+/// new count of the loop. (The seed's Fig. 19 panel at ψ = 30° agrees at 27 modes on
+/// modes 3–4, 40 % above the boundary of modes 21–22 that 60 modes hold.)
 pub(super) fn count_loop(
     red: &Reduced,
     opts: &FlutterOptions,
@@ -233,7 +240,12 @@ pub(super) fn count_loop(
                 _ => true,
             },
         };
-        let mut march = March::new(&red.modes.omega2[..n], sub(&red.ka, n).as_ref(), &search(n));
+        let mut march = March::with_options(
+            &red.modes.omega2[..n],
+            sub(&red.ka, n).as_ref(),
+            &search(n),
+            &opts.march,
+        );
         if let Some(b) = history.last().and_then(|s| s.beta_g) {
             march.guide(b);
         }
@@ -297,11 +309,14 @@ pub(super) fn solve(
 
 /// Relative gap of two natural ω² below which a pair is degenerate at β = 0: one that
 /// turns complex at once (the helical pair of an angle-ply shell of revolution) and has
-/// no onset of its own.
+/// no onset of its own. Such pairs are equal to round-off of the eigen-solver; distinct
+/// modes of a discretised structure lie orders of magnitude further apart.
 const DEGENERATE_GAP: f64 = 1e-6;
 
-/// A hump's peak g at or above this share of the structural g draws a warning.
-const HUMP_WARNING_SHARE: f64 = 0.5;
+/// The flutter mode is the eigenvector at β_onset (1 + this): just inside the interval,
+/// where the pair is complex and distinct (at the onset itself the two eigenvectors
+/// coincide).
+const MODE_OFFSET: f64 = 1e-4;
 
 /// The settled basis carries its march on from β_g to the final stop (`extend` × β_g,
 /// or the limit when `None`), then the humps and warnings, the damped boundary, the
@@ -375,10 +390,15 @@ pub(super) fn finish(
         ));
     }
     if g > 0.0 {
-        for h in humps.iter().filter(|h| h.peak_g >= HUMP_WARNING_SHARE * g) {
+        let share = opts.hump_warning_share;
+        for h in humps.iter().filter(|h| h.peak_g >= share * g) {
             warnings.push(format!(
-                "hump of modes {}-{} (onset beta {:.6e}, peak g {:.3e}) within a factor 2 of structural_damping_g = {g}: the boundary depends on the chosen g",
-                h.modes.0, h.modes.1, h.beta_onset, h.peak_g
+                "hump of modes {}-{} (onset beta {:.6e}, peak g {:.3e}) within a factor {} of structural_damping_g = {g}: the boundary depends on the chosen g",
+                h.modes.0,
+                h.modes.1,
+                h.beta_onset,
+                h.peak_g,
+                1.0 / share
             ));
         }
     }
@@ -407,7 +427,7 @@ pub(super) fn finish(
             red,
             &ka,
             n,
-            c.beta_onset * (1.0 + 1e-4),
+            c.beta_onset * (1.0 + MODE_OFFSET),
             c64::new(c.omega * c.omega, 0.0),
         )?),
         _ => None,

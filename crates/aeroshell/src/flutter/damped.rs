@@ -5,24 +5,43 @@
 //! μ, is exact when C̄ = μ c I (no in-plane inertia in the modes, no structural
 //! damping); it is reported beside the companion-form answer.
 
-use super::march::eigenvalues;
+use super::march::{COMPLEX_SHARE, eigenvalues};
 use super::result::{Coalescence, DampedBoundary};
 use super::{AeroDamping, Flow};
 use crate::eigen::nonsymmetric::nonsymmetric_eigenvalues;
 use crate::error::{Error, Result};
 use faer::{Mat, MatRef, c64};
 
+/// Evenly spaced probes of (0, β_max] on which the damped boundaries are first
+/// bracketed (with [`INTERVAL_PROBES`] inside each undamped interval).
+const PROBES: usize = 256;
+
+/// Probes inside each undamped interval, as shares of its length from the onset: the
+/// damped boundary lies just past the onset when the damping is light.
+const INTERVAL_PROBES: [f64; 5] = [1e-4, 1e-3, 1e-2, 0.1, 0.5];
+
+/// A root s = σ + iω grows when σ exceeds this share of the basis's largest natural
+/// frequency.
+const GROWTH_SHARE: f64 = 1e-10;
+
+/// A companion-form root lives in the trusted part of the basis when at least this
+/// share of its eigenvector's displacement part lies on the trusted modes.
+const TRUSTED_SHARE: f64 = 0.5;
+
+/// The shift of the inverse iteration off its root, relative to ‖A‖: keeps the complex
+/// LU regular and still converges in two steps.
+const INVERSE_SHIFT: f64 = 1e-10;
+
 /// Largest `key` (Re s, or the required damping 2 Re s / |Im s|) of the companion-form
-/// roots at β, over the roots that live in
-/// the trusted part of the basis (at least half of the displacement part of the
-/// eigenvector on the first `trusted` modes; the top of a truncated basis gives
-/// artefacts): Re s and |Im s| of that root.
+/// roots at β, over the roots that live in the trusted part of the basis
+/// ([`TRUSTED_SHARE`] of the displacement part of the eigenvector on the first
+/// `trusted` modes; the top of a truncated basis gives artefacts): Re s and |Im s| of
+/// that root.
 ///
 /// The roots come from the eigenvalues-only QR of [`crate::eigen::nonsymmetric`]; an
 /// eigenvector is computed only for the candidates, in decreasing Re s, by inverse
-/// iteration, until one lives in the trusted part. (faer's full eigendecomposition of
-/// the companion matrix took 240 s on one 180 × 180 case with ζ = 0.02, its Schur
-/// reordering stuck in 2 × 2 swaps.)
+/// iteration, until one lives in the trusted part (a full eigendecomposition of the
+/// companion matrix can stall in the 2 × 2 swaps of its Schur reordering).
 fn growth(
     omega2: &[f64],
     ka: MatRef<'_, f64>,
@@ -56,7 +75,7 @@ fn growth(
         let u = inverse_iteration(a.as_ref(), s)?;
         let total: f64 = (0..n).map(|i| u[i].norm_sqr()).sum();
         let inside: f64 = (0..trusted.min(n)).map(|i| u[i].norm_sqr()).sum();
-        if inside >= 0.5 * total {
+        if inside >= TRUSTED_SHARE * total {
             return Ok((s.re, s.im.abs()));
         }
     }
@@ -65,11 +84,11 @@ fn growth(
 
 /// The eigenvector of real `a` for its eigenvalue near `s`: two steps of inverse
 /// iteration (A − s' I) x_{k+1} = x_k on a pseudo-random start, with s' = s moved off
-/// the exact root by 1e-10 ‖A‖ so the complex LU stays regular.
+/// the exact root by [`INVERSE_SHIFT`] ‖A‖ so the complex LU stays regular.
 fn inverse_iteration(a: MatRef<'_, f64>, s: c64) -> Result<Vec<c64>> {
     let n = a.nrows();
     let scale = a.norm_max().max(f64::MIN_POSITIVE);
-    let shift = s + c64::new(1e-10 * scale, 1e-10 * scale);
+    let shift = s + c64::new(INVERSE_SHIFT * scale, INVERSE_SHIFT * scale);
     let m = Mat::<c64>::from_fn(n, n, |i, j| {
         let v = c64::new(a[(i, j)], 0.0);
         if i == j { v - shift } else { v }
@@ -108,21 +127,22 @@ pub fn damped_boundary(
     trusted: usize,
     g: f64,
 ) -> Result<DampedBoundary> {
-    // A root s = σ + iω grows when σ > 0 beyond round-off: σ above 10⁻¹⁰ of the
-    // basis's largest natural frequency. Roots without any damping (in-plane modes
-    // under aerodynamic damping only) come out of the balanced QR with |σ| ≤ 3e-16
-    // ω_max (SS plate, 120 modes), so they never count. The threshold must stay far
-    // below the growth near a boundary, which is O(ζω) when small modal damping
-    // destabilises (Ziegler–Bolotin): the former test 2σω > 10⁻⁷ max ω² hid growth up
-    // to σ/ω = 5e-8 (ω_max/ω)², so the boundary rose by ≈ 2.5e-8/ζ relative on two
-    // modes and by 2.4 % (ζ = 1e-3) and 12 % (ζ = 1e-4) on the SS plate's 90 modes,
-    // back to the undamped β as ζ → 0 against Routh–Hurwitz
-    // (tests/flutter.rs, `*_routh_hurwitz*`, `ss_plate_small_modal_damping*`).
+    // A root s = σ + iω grows when σ > 0 beyond round-off: σ above [`GROWTH_SHARE`] of
+    // the basis's largest natural frequency. Roots without any damping (in-plane modes
+    // under aerodynamic damping only) come out of the balanced QR with |σ| of order
+    // 1e-16 ω_max, so they never count. The threshold must stay far below the growth
+    // near a boundary, which is O(ζω) when small modal damping destabilises
+    // (Ziegler–Bolotin): a test on 2σω relative to max ω² would hide growth up to
+    // σ/ω ∝ (ω_max/ω)² and lift the boundary at small ζ instead of letting it return to
+    // the undamped β as ζ → 0 (tests/flutter.rs, `*_routh_hurwitz*`,
+    // `ss_plate_small_modal_damping*`).
     let wmax = omega2.iter().copied().fold(0.0, f64::max).max(0.0).sqrt();
-    let mut probes: Vec<f64> = (1..=256).map(|k| beta_max * k as f64 / 256.0).collect();
+    let mut probes: Vec<f64> = (1..=PROBES)
+        .map(|k| beta_max * k as f64 / PROBES as f64)
+        .collect();
     for c in undamped {
         let end = c.beta_end.unwrap_or(beta_max);
-        for f in [1e-4, 1e-3, 1e-2, 0.1, 0.5] {
+        for f in INTERVAL_PROBES {
             probes.push(c.beta_onset + f * (end - c.beta_onset));
         }
     }
@@ -130,7 +150,7 @@ pub fn damped_boundary(
     probes.sort_by(f64::total_cmp);
     let unstable = |b: f64| -> Result<(bool, f64)> {
         let (re, im) = growth(omega2, ka, c0, flow, b, trusted, |s| s.re)?;
-        Ok((re > 1e-10 * wmax, im))
+        Ok((re > GROWTH_SHARE * wmax, im))
     };
     let needs_g = |b: f64| -> Result<(bool, f64)> {
         let ratio = |s: c64| match s.im.abs() > 0.0 {
@@ -138,7 +158,10 @@ pub fn damped_boundary(
             false => f64::NEG_INFINITY,
         };
         let (re, im) = growth(omega2, ka, c0, flow, b, trusted, ratio)?;
-        Ok((im > 0.0 && re > 1e-10 * wmax && 2.0 * re / im >= g, im))
+        Ok((
+            im > 0.0 && re > GROWTH_SHARE * wmax && 2.0 * re / im >= g,
+            im,
+        ))
     };
     let eq16 = eq16_boundary(omega2, ka, c0, flow, &probes, tol)?;
     let (beta, omega) = first_where(&probes, tol, unstable)?.unzip();
@@ -184,8 +207,7 @@ fn first_where(
 
 /// Seed eq. 16: first β where some complex ω² has Im² / Re ≥ (μ c)², c = mean
 /// diagonal of C̄0 (= 1/I0 for purely transverse modes): the first probe where it
-/// holds, refined by bisection to `tol` from the probe before it (unrefined, the
-/// estimate was up to a probe spacing, β_max / 256, high: 1.3 % on two modes).
+/// holds, refined by bisection to `tol` from the probe before it.
 fn eq16_boundary(
     omega2: &[f64],
     ka: MatRef<'_, f64>,
@@ -200,9 +222,9 @@ fn eq16_boundary(
         let g = flow.damping.map_or(0.0, |d: AeroDamping| d.mu(b)) * c;
         let lam = eigenvalues(omega2, ka, b)?;
         let scale = lam.iter().map(|z| z.norm()).fold(0.0, f64::max);
-        Ok(lam
-            .iter()
-            .any(|z| z.im.abs() > 1e-7 * scale && z.re > 0.0 && z.im * z.im / z.re >= g * g))
+        Ok(lam.iter().any(|z| {
+            z.im.abs() > COMPLEX_SHARE * scale && z.re > 0.0 && z.im * z.im / z.re >= g * g
+        }))
     };
     let mut lo = 0.0;
     for &b in probes {
@@ -224,7 +246,7 @@ mod tests {
     use super::*;
 
     /// `growth` (QR roots, inverse iteration for the candidates) against the full
-    /// eigendecomposition it replaced, on small random damped systems where faer's is
+    /// eigendecomposition, on small random damped systems where faer's is
     /// fast: the same largest trusted Re s and its |Im s|.
     #[test]
     fn growth_matches_the_full_eigendecomposition() {

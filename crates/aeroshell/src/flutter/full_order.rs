@@ -9,9 +9,20 @@ use crate::model::Model;
 use faer::Mat;
 use faer::linalg::solvers::Solve;
 
+/// Largest model the dense full-order check takes (its cost grows as the cube).
 const MAX_DOFS: usize = 2500;
 
-/// Does the full-order system have a complex pair among its lowest 12 eigenvalues at β?
+/// The lowest eigenvalues looked at for a complex pair.
+const LOWEST: usize = 12;
+
+/// The bracket around the modal β_cr, as factors on it.
+const BRACKET: [f64; 2] = [0.8, 1.2];
+
+/// Relative precision of the full-order β_cr.
+const TOLERANCE: f64 = 1e-5;
+
+/// Does the full-order system have a complex pair among its [`LOWEST`] eigenvalues at β
+/// (|Im λ| above [`super::march::COMPLEX_SHARE`] of the largest)?
 fn has_complex(k: &Mat<f64>, ka: &Mat<f64>, m: &Mat<f64>, sigma: f64, beta: f64) -> Result<bool> {
     let n = k.nrows();
     let a = Mat::from_fn(n, n, |i, j| {
@@ -22,12 +33,15 @@ fn has_complex(k: &Mat<f64>, ka: &Mat<f64>, m: &Mat<f64>, sigma: f64, beta: f64)
         .eigenvalues()
         .map_err(|e| Error::linalg("full-order flutter eigenproblem", e))?;
     th.sort_by(|p, q| q.norm().total_cmp(&p.norm()));
-    let lam: Vec<_> = th.iter().take(12).map(|t| t.inv()).collect();
+    let lam: Vec<_> = th.iter().take(LOWEST).map(|t| t.inv()).collect();
     let scale = lam.iter().map(|z| z.norm()).fold(0.0, f64::max);
-    Ok(lam.iter().any(|z| z.im.abs() > 1e-7 * scale))
+    Ok(lam
+        .iter()
+        .any(|z| z.im.abs() > super::march::COMPLEX_SHARE * scale))
 }
 
-/// β_cr of the full-order system, bracketed within ±20 % of `beta_modal` and refined to 10⁻⁵.
+/// β_cr of the full-order system, bracketed within [`BRACKET`] × `beta_modal` and refined
+/// to [`TOLERANCE`].
 pub fn full_order_beta(model: &Model, flow: &Flow, beta_modal: f64) -> Result<Option<f64>> {
     if model.dofs() > MAX_DOFS {
         return Err(Error::invalid(
@@ -45,11 +59,11 @@ pub fn full_order_beta(model: &Model, flow: &Flow, beta_modal: f64) -> Result<Op
     )
     .to_dense();
     let sigma = crate::eigen::default_shift(model.stiffness(), model.mass());
-    let (mut lo, mut hi) = (0.8 * beta_modal, 1.2 * beta_modal);
+    let (mut lo, mut hi) = (BRACKET[0] * beta_modal, BRACKET[1] * beta_modal);
     if has_complex(&k, &ka, &m, sigma, lo)? || !has_complex(&k, &ka, &m, sigma, hi)? {
         return Ok(None);
     }
-    while hi - lo > 1e-5 * hi {
+    while hi - lo > TOLERANCE * hi {
         let mid = 0.5 * (lo + hi);
         if has_complex(&k, &ka, &m, sigma, mid)? {
             hi = mid

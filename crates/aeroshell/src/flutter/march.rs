@@ -51,6 +51,107 @@ pub struct CoalescenceSearch {
     pub g: f64,
 }
 
+/// Step control of the march (all factors dimensionless; β in the units of the search).
+///
+/// The defaults trade eigenvalue solves against the risk of stepping over a short
+/// interval; every value changes where the march samples β and so the last digits of a
+/// refined boundary, not what it brackets.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub struct MarchOptions {
+    /// Shortest step, relative to β: a hump narrower than this share of its β may be
+    /// stepped over.
+    pub min_step: f64,
+    /// Shortest step near β = 0, relative to the search limit β_max.
+    pub min_step_near_zero: f64,
+    /// Longest step: β_max divided by this.
+    pub steps_to_limit: f64,
+    /// A step grows at most this many times over the last one.
+    pub max_growth: f64,
+    /// A step that holds a change of state is halved until it spans at most this share of
+    /// β: across a long step the branches that change state (and their neighbours) cannot
+    /// be told apart by continuity.
+    pub event_step: f64,
+    /// With a guide β ([`March::guide`]), a step that would pass one of these multiples of
+    /// it ends there instead, so that the onset near the guide falls into a short step.
+    pub guide_marks: [f64; 2],
+    /// Share of the linear extrapolation's distance to where two real trusted branches
+    /// meet that a step may take. Near a coalescence the gap closes as √(β* − β), so the
+    /// linear prediction lies 2 (β* − β) ahead: ½ lands on β*.
+    pub real_gap_share: f64,
+    /// Share of the β a complex trusted pair needs, by linear extrapolation of Im λ, to
+    /// close back onto the real axis that a step may take.
+    pub complex_gap_share: f64,
+    /// Share of the β at which the first- or second-order terms close a gap between two
+    /// trusted modes that the first step from β = 0 may take ([`first_step`]).
+    pub first_step_share: f64,
+    /// Multiple of the linear extrapolation's distance to the search's g that a step may
+    /// take while an interval's required damping is below it: g grows as √(β − β_onset)
+    /// past an onset, so the extrapolation undershoots and the crossing falls inside the
+    /// next step or the one after it.
+    pub g_step_factor: f64,
+}
+
+impl Default for MarchOptions {
+    fn default() -> Self {
+        Self {
+            min_step: 1e-3,
+            min_step_near_zero: 1e-6,
+            steps_to_limit: 64.0,
+            max_growth: 3.0,
+            event_step: 0.05,
+            guide_marks: [0.98, 1.02],
+            real_gap_share: 0.5,
+            complex_gap_share: 0.3,
+            first_step_share: 0.3,
+            g_step_factor: 2.0,
+        }
+    }
+}
+
+impl MarchOptions {
+    /// Checks the knobs: finite and positive, `event_step` and the shares in (0, 1],
+    /// `max_growth` ≥ 1.
+    pub fn validate(&self) -> Result<()> {
+        use crate::error::Error;
+        let check = |key: &str, v: f64, ok: bool, want: &str| {
+            if v.is_finite() && ok {
+                Ok(())
+            } else {
+                Err(Error::invalid(
+                    format!("flutter.march.{key}"),
+                    v,
+                    want.to_string(),
+                ))
+            }
+        };
+        for (key, v) in [
+            ("min_step", self.min_step),
+            ("min_step_near_zero", self.min_step_near_zero),
+            ("steps_to_limit", self.steps_to_limit),
+            ("g_step_factor", self.g_step_factor),
+            ("guide_marks", self.guide_marks[0]),
+            ("guide_marks", self.guide_marks[1]),
+        ] {
+            check(key, v, v > 0.0, "> 0")?;
+        }
+        for (key, v) in [
+            ("event_step", self.event_step),
+            ("real_gap_share", self.real_gap_share),
+            ("complex_gap_share", self.complex_gap_share),
+            ("first_step_share", self.first_step_share),
+        ] {
+            check(key, v, v > 0.0 && v <= 1.0, "in (0, 1]")?;
+        }
+        check(
+            "max_growth",
+            self.max_growth,
+            self.max_growth >= 1.0,
+            ">= 1",
+        )
+    }
+}
+
 /// When a search may end before its limit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Stop {
@@ -116,10 +217,26 @@ fn solve_into(
     Ok(lam)
 }
 
-/// The threshold on |Im λ| above which a branch is complex: 10⁻⁷ of the largest |λ|
-/// (round-off on exactly decoupled or degenerate modes stays far below it).
+/// |Im λ| above this share of the largest |λ| makes a branch complex: round-off on
+/// exactly decoupled or degenerate modes stays far below it, and the interval of a pair
+/// just past its onset (|Im λ| ∝ √(β − β*)) is above it within a refine tolerance.
+pub(super) const COMPLEX_SHARE: f64 = 1e-7;
+
+/// Two ω² closer than this share of the largest |λ| are one (degenerate) value: their
+/// gap is round-off and cannot be extrapolated.
+const ROUND_OFF_GAP: f64 = 1e-10;
+
+/// The shortest step [`March::accept`] divides by, relative to β_max: a guard against a
+/// zero-length step, far below any step the march takes.
+const MIN_DIVISOR_STEP: f64 = 1e-12;
+
+/// A refined peak g is kept only up to this multiple of the largest sample: a vertex
+/// whose g rises further matched the wrong eigenvalue.
+const PEAK_MAX_RISE: f64 = 2.0;
+
+/// The threshold on |Im λ| above which a branch is complex ([`COMPLEX_SHARE`]).
 fn complex_threshold(lam: &[c64]) -> f64 {
-    1e-7 * lam.iter().map(|z| z.norm()).fold(0.0, f64::max)
+    COMPLEX_SHARE * lam.iter().map(|z| z.norm()).fold(0.0, f64::max)
 }
 
 /// Which branches are complex.
@@ -132,12 +249,18 @@ fn predict(lam: &[c64], dlam: &[c64], step: f64) -> Vec<c64> {
     lam.iter().zip(dlam).map(|(l, d)| l + d * step).collect()
 }
 
-/// Largest safe step: half the β at which the linear extrapolation of two real
-/// trusted branches meets (near a coalescence the gap closes as √(β* − β), so the
-/// linear prediction lies 2 (β* − β) ahead and half of it lands on β*), or 0.3 of the
-/// β a complex trusted pair needs to close back onto the real axis. Pairs closer than
-/// round-off (degenerate modes) cannot be extrapolated and are left out.
-fn safe_step(lam: &[c64], dlam: &[c64], state: &[bool], trusted: usize) -> f64 {
+/// Largest safe step: [`MarchOptions::real_gap_share`] of the β at which the linear
+/// extrapolation of two real trusted branches meets, or
+/// [`MarchOptions::complex_gap_share`] of the β a complex trusted pair needs to close
+/// back onto the real axis. Pairs closer than round-off (degenerate modes) cannot be
+/// extrapolated and are left out.
+fn safe_step(
+    lam: &[c64],
+    dlam: &[c64],
+    state: &[bool],
+    trusted: usize,
+    opts: &MarchOptions,
+) -> f64 {
     let t = trusted.min(lam.len());
     let scale = lam.iter().map(|z| z.norm()).fold(0.0, f64::max);
     let mut step = f64::INFINITY;
@@ -145,7 +268,7 @@ fn safe_step(lam: &[c64], dlam: &[c64], state: &[bool], trusted: usize) -> f64 {
         if state[i] {
             let rate = -dlam[i].im * lam[i].im.signum();
             if rate > 0.0 {
-                step = step.min(0.3 * lam[i].im.abs() / rate);
+                step = step.min(opts.complex_gap_share * lam[i].im.abs() / rate);
             }
             continue;
         }
@@ -154,12 +277,12 @@ fn safe_step(lam: &[c64], dlam: &[c64], state: &[bool], trusted: usize) -> f64 {
                 continue;
             }
             let gap = lam[j].re - lam[i].re;
-            if gap.abs() <= 1e-10 * scale {
+            if gap.abs() <= ROUND_OFF_GAP * scale {
                 continue;
             }
             let closing = -(dlam[j].re - dlam[i].re) * gap.signum();
             if closing > 0.0 {
-                step = step.min(0.5 * gap.abs() / closing);
+                step = step.min(opts.real_gap_share * gap.abs() / closing);
             }
         }
     }
@@ -168,16 +291,17 @@ fn safe_step(lam: &[c64], dlam: &[c64], state: &[bool], trusted: usize) -> f64 {
 
 /// The first step from β = 0. Piston theory gives K̄a a (nearly) zero diagonal, so
 /// λi(β) ≈ ωi² + β K̄a_ii + β² Σ_j K̄a_ij K̄a_ji / (ωi² − ωj²) moves at second order
-/// and the linear rule of [`safe_step`] sees nothing: a fraction of the β at which
-/// the second-order terms close a gap between two trusted modes.
-fn first_step(omega2: &[f64], ka: MatRef<'_, f64>, trusted: usize) -> f64 {
+/// and the linear rule of [`safe_step`] sees nothing: [`MarchOptions::first_step_share`]
+/// of the β at which the first- or second-order terms close a gap between two trusted
+/// modes.
+fn first_step(omega2: &[f64], ka: MatRef<'_, f64>, trusted: usize, opts: &MarchOptions) -> f64 {
     let n = omega2.len();
     let t = trusted.min(n);
     let scale = omega2.iter().fold(0.0f64, |a, b| a.max(b.abs()));
     let curv: Vec<f64> = (0..t)
         .map(|i| {
             (0..n)
-                .filter(|&j| (omega2[i] - omega2[j]).abs() > 1e-10 * scale)
+                .filter(|&j| (omega2[i] - omega2[j]).abs() > ROUND_OFF_GAP * scale)
                 .map(|j| ka[(i, j)] * ka[(j, i)] / (omega2[i] - omega2[j]))
                 .sum()
         })
@@ -186,16 +310,16 @@ fn first_step(omega2: &[f64], ka: MatRef<'_, f64>, trusted: usize) -> f64 {
     for i in 0..t {
         for j in i + 1..t {
             let gap = omega2[j] - omega2[i];
-            if gap.abs() <= 1e-10 * scale {
+            if gap.abs() <= ROUND_OFF_GAP * scale {
                 continue;
             }
             let slope = -(ka[(j, j)] - ka[(i, i)]) * gap.signum();
             let accel = -(curv[j] - curv[i]) * gap.signum();
             if slope > 0.0 {
-                step = step.min(0.3 * gap.abs() / slope);
+                step = step.min(opts.first_step_share * gap.abs() / slope);
             }
             if accel > 0.0 {
-                step = step.min(0.3 * (gap.abs() / accel).sqrt());
+                step = step.min(opts.first_step_share * (gap.abs() / accel).sqrt());
             }
         }
     }
@@ -225,6 +349,7 @@ pub struct March {
     omega2: Vec<f64>,
     ka: Mat<f64>,
     search: CoalescenceSearch,
+    opts: MarchOptions,
     beta: f64,
     lam: Vec<c64>,
     dlam: Vec<c64>,
@@ -249,8 +374,18 @@ pub struct March {
 }
 
 impl March {
-    /// A march at β = 0 on the basis (Ω², K̄a); `search.stop` is the default stop rule.
+    /// A march at β = 0 on the basis (Ω², K̄a) with the default [`MarchOptions`].
     pub fn new(omega2: &[f64], ka: MatRef<'_, f64>, search: &CoalescenceSearch) -> Self {
+        Self::with_options(omega2, ka, search, &MarchOptions::default())
+    }
+
+    /// A march at β = 0 on the basis (Ω², K̄a), its steps controlled by `opts`.
+    pub fn with_options(
+        omega2: &[f64],
+        ka: MatRef<'_, f64>,
+        search: &CoalescenceSearch,
+        opts: &MarchOptions,
+    ) -> Self {
         let n = omega2.len();
         let lam: Vec<c64> = omega2.iter().map(|&w| c64::new(w, 0.0)).collect();
         let mut loci = Loci::default();
@@ -261,6 +396,7 @@ impl March {
             omega2: omega2.to_vec(),
             ka: ka.to_owned(),
             search: *search,
+            opts: *opts,
             beta: 0.0,
             dlam: (0..n).map(|i| c64::new(ka[(i, i)], 0.0)).collect(),
             lam,
@@ -370,8 +506,8 @@ impl March {
     /// inside the step of length `h` to `new`, real at both ends. Two branches of one
     /// block cannot pass each other and stay real (they meet and turn complex, or veer
     /// apart), so a pair that changed order did one of the two inside the step, and
-    /// the step cannot tell which (seen: a clamped [0] plate's modes 3–4, complex from
-    /// β = 103.6 to 132, inside one step from 35 to 141, came out swapped). A pair in
+    /// the step cannot tell which (a clamped [0] plate's modes 3–4 are complex on
+    /// 103.6 < β < 132, inside a step from 35 to 141 that is otherwise plain). A pair in
     /// its order may also have dipped under: its discriminant D = (λj − λi)², smooth
     /// through a coalescence and negative inside, is modelled by the quadratic through
     /// D and D′ at the start and D at the end, and an interior minimum below zero says
@@ -405,15 +541,12 @@ impl March {
     }
 
     /// Expects the first onset near `beta` (the mode-count loop passes the previous
-    /// count's β_cr; adding modes moves it by ≤ 0.2 % from the fourth count on): a step
-    /// that would pass 0.98 or 1.02 × `beta` ends there instead, and the refinement of a
+    /// count's β_g, which adding modes moves little): a step that would pass one of the
+    /// [`MarchOptions::guide_marks`] × `beta` ends there instead, and the refinement of a
     /// bracket that holds `beta` probes it first. Steps only get shorter and the bracket
-    /// logic is unchanged; the march saves the halvings that a step over the onset costs
-    /// and the refinement starts ≈ 1e-4 from the root instead of 5 % (Fig. 3 plate,
-    /// 90 modes: 16 → 8 solves; its 19-angle sweep 3.4 → 2.0 × one angle). The onsets
-    /// agree with the unguided search's to the refine tolerance on all of `cases/` but
-    /// two points of 760 angle-ply shell points, unconverged ones whose loop then settles
-    /// on a different count.
+    /// logic is unchanged, so the onset is the unguided one to the refine tolerance
+    /// (`guide_probes_the_bracket_first`); the march saves the halvings of a step over
+    /// the onset, and the refinement starts next to the root.
     pub fn guide(&mut self, beta: f64) {
         self.guide = (beta.is_finite() && beta > 0.0).then_some(beta);
     }
@@ -425,33 +558,35 @@ impl March {
 
     /// Marches on until `stop` (given what has been found so far) or the limit.
     pub fn run(&mut self, stop: Stop) -> Result<()> {
-        let s = self.search;
-        // Steps between 10⁻³ β (10⁻⁶ β_max near 0) and β_max / 64: a hump narrower
-        // than 0.1 % of its β may be stepped over.
-        let dmax = s.beta_max / 64.0;
-        // A step grows at most threefold over the last one.
+        let (s, o) = (self.search, self.opts);
+        // Steps between `min_step` β (`min_step_near_zero` β_max near 0) and
+        // β_max / `steps_to_limit`, each at most `max_growth` × the last.
+        let dmax = s.beta_max / o.steps_to_limit;
         let mut limit = stop.limit(self.crossing.as_ref(), s.beta_max);
         while self.beta < limit {
-            let dmin = (1e-3 * self.beta).max(1e-6 * s.beta_max).min(dmax);
+            let dmin = (o.min_step * self.beta)
+                .max(o.min_step_near_zero * s.beta_max)
+                .min(dmax);
             let rule = if self.beta == 0.0 {
-                first_step(&self.omega2, self.ka.as_ref(), s.trusted)
+                first_step(&self.omega2, self.ka.as_ref(), s.trusted, &o)
             } else {
-                safe_step(&self.lam, &self.dlam, &self.state, s.trusted)
-                    .min(3.0 * self.last_step)
+                safe_step(&self.lam, &self.dlam, &self.state, s.trusted, &o)
+                    .min(o.max_growth * self.last_step)
                     .min(self.g_step())
             };
             let mut step = rule.clamp(dmin, dmax).min(limit - self.beta);
             if let Some(g) = self.guide {
-                let mark = [0.98 * g, 1.02 * g]
+                let mark = o
+                    .guide_marks
+                    .map(|f| f * g)
                     .into_iter()
                     .find(|&m| self.beta < m - dmin && self.beta + step > m);
                 if let Some(m) = mark {
                     step = m - self.beta;
                 }
             }
-            // A step over a change of state is halved until it spans at most 5 % of β:
-            // across a long step the branches that change state (and their neighbours)
-            // cannot be told apart by continuity.
+            // A step over a change of state is halved until it spans at most `event_step`
+            // × β.
             let (nb, new, events) = loop {
                 let nb = self.beta + step;
                 let new = self.tracked(nb, &predict(&self.lam, &self.dlam, step))?;
@@ -463,7 +598,7 @@ impl March {
                 }
                 if events.is_empty()
                     || self.beta == 0.0
-                    || step <= 0.05 * self.beta
+                    || step <= o.event_step * self.beta
                     || 0.5 * step < dmin
                 {
                     break (nb, new, events);
@@ -525,9 +660,8 @@ impl March {
     }
 
     /// The longest step over which no open interval's required damping can pass the
-    /// search's g unseen: twice the linear extrapolation's distance to it (g grows as
-    /// √(β − β_onset) past an onset, so the extrapolation undershoots and the crossing
-    /// falls inside the next step or the one after it). Unlimited once β_g is known.
+    /// search's g unseen: [`MarchOptions::g_step_factor`] × the linear extrapolation's
+    /// distance to it. Unlimited once β_g is known.
     fn g_step(&self) -> f64 {
         let g = self.search.g;
         if g <= 0.0 || self.crossing.is_some() {
@@ -543,7 +677,7 @@ impl March {
             }
             let rate = required_g_rate(lam, dlam);
             if rate > 0.0 {
-                step = step.min(2.0 * (g - now) / rate);
+                step = step.min(self.opts.g_step_factor * (g - now) / rate);
             }
         }
         step
@@ -658,7 +792,7 @@ impl March {
             .map(required_g);
         if let Some(gv) = best
             && gv > self.found[k].peak_g
-            && gv <= 2.0 * y1
+            && gv <= PEAK_MAX_RISE * y1
         {
             self.found[k].peak_g = gv;
             self.found[k].beta_peak = x;
@@ -696,7 +830,7 @@ impl March {
 
     /// Takes the step to `beta` with tracked eigenvalues `new`.
     fn accept(&mut self, beta: f64, new: Vec<c64>) {
-        let h = (beta - self.beta).max(self.search.beta_max * 1e-12);
+        let h = (beta - self.beta).max(self.search.beta_max * MIN_DIVISOR_STEP);
         self.last_step = h;
         self.dlam = new
             .iter()

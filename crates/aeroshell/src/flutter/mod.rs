@@ -19,10 +19,10 @@ mod result;
 mod shells;
 mod tracking;
 
-pub use bases::FlutterBases;
+pub use bases::{BasisOptions, FlutterBases};
 pub use damped::damped_boundary;
 pub use flow::{AeroDamping, Flow};
-pub use march::{CoalescenceSearch, GCrossing, March, Stop, coalescences};
+pub use march::{CoalescenceSearch, GCrossing, March, MarchOptions, Stop, coalescences};
 pub use modal::{KeptModes, ModalBasis, Reduced};
 pub use options::{DEFAULT_STRUCTURAL_DAMPING_G, FlutterOptions};
 pub use required_damping::required_g;

@@ -63,10 +63,19 @@ struct Projections {
     done: [OnceLock<Mat<f64>>; 4],
 }
 
-/// Relative spread of ω² within which kept modes count as one degenerate eigenspace.
+/// Relative spread of ω² within which kept modes count as one degenerate eigenspace
+/// (the eigen-solver's round-off on a repeated ω² stays below it).
 const DEGENERATE: f64 = 1e-9;
 
-/// Rotates each degenerate cluster of kept modes (ω² equal within 1e-9) onto the
+/// A natural mode with ω² below this share of the largest is a zero-frequency (rigid)
+/// mode: round-off on a rigid mode stays far below it, the lowest elastic mode far above.
+const RIGID_SHARE: f64 = 1e-7;
+
+/// A rigid mode whose share of w ([`Model::w_fraction`]) is below this carries no
+/// transverse displacement (an axial translation) and is dropped from the basis.
+const NO_W: f64 = 1e-6;
+
+/// Rotates each degenerate cluster of kept modes (ω² equal within [`DEGENERATE`]) onto the
 /// eigenvectors of S = K̄1ᵀ K̄1 restricted to it, in descending order of S. Any orthonormal basis of a degenerate
 /// eigenspace is a set of natural modes, and the eigen-solver returns an arbitrary one;
 /// on a square isotropic plate the pair (1, 2), (2, 1) comes out mixed, the mix couples
@@ -169,14 +178,14 @@ impl ModalBasis {
         for (i, &w2) in modes.omega2.iter().enumerate() {
             let col = || -> Vec<f64> { modes.vectors.col(i).iter().copied().collect() };
             if let Some((n, family)) = &family
-                && w2 >= 1e-7 * wmax
+                && w2 >= RIGID_SHARE * wmax
                 && family[i].0 != *n
             {
                 other_harmonics.push(i);
                 continue;
             }
-            if w2 < 1e-7 * wmax {
-                if model.w_fraction(&col()) < 1e-6 {
+            if w2 < RIGID_SHARE * wmax {
+                if model.w_fraction(&col()) < NO_W {
                     dropped.push(i);
                 } else {
                     rigid_w += 1;

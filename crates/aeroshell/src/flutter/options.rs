@@ -1,6 +1,8 @@
 //! Knobs of the flutter search.
 
 use super::Flow;
+use super::bases::BasisOptions;
+use super::march::MarchOptions;
 use crate::eigen::EigenOptions;
 use crate::error::{Error, Result};
 
@@ -21,15 +23,15 @@ pub struct FlutterOptions {
     /// on (each count 1.5 × the last) up to this many modes; `<= max_modes` switches
     /// the extension off. A wide panel in flow across its short side needs it: its
     /// spanwise modes fill the spectrum, so the streamwise partners of the coalescing
-    /// family come one per 25–90 modes (a [0] graphite–epoxy 10 × 50 plate: 572.3 at
-    /// 120 modes, −0.8 %, and 576.9 at 405, within 0.02 % of the Galerkin value). Its
-    /// marches stay cheap where the flow decouples the modes (`blocks`); the natural
-    /// modes are the cost. Strips (symmetric or cyclic) stop at `max_modes`: they keep
-    /// only the n-wave share of a basis.
+    /// family come one per 25–90 modes (a [0] graphite–epoxy 10 × 50 plate is 0.8 % low
+    /// at 120 modes and within 0.02 % of the Galerkin value at 405). Its marches stay
+    /// cheap where the flow decouples the modes (`blocks`); the natural modes are the
+    /// cost. Strips (symmetric or cyclic) stop at `max_modes`: they keep only the n-wave
+    /// share of a basis.
     pub extended_max_modes: usize,
     /// Relative change of β_cr that counts as converged: the last mode count must agree
     /// this well with each of the two before it, and on plates and panels the count of
-    /// twice its modes that verifies it with it (`result::count_loop`).
+    /// twice its modes that verifies it with it (`count::count_loop`).
     pub mode_tolerance: f64,
     /// Search limit on β; `None` derives one from the modal spectrum.
     pub beta_max: Option<f64>,
@@ -49,8 +51,15 @@ pub struct FlutterOptions {
     /// flow, 0 when the flow has damping (μ or ζ), whose boundary is then the damped
     /// system's. 0 gives the first coalescence of any strength.
     pub structural_damping_g: Option<f64>,
+    /// A hump (an interval below β_g) whose peak required damping reaches this share of
+    /// the structural g draws a warning: the boundary then depends on the chosen g.
+    pub hump_warning_share: f64,
     /// Also verify β_cr on the full-order system without modal truncation (small meshes).
     pub full_order_check: bool,
+    /// Step control of the coalescence march.
+    pub march: MarchOptions,
+    /// Growth of the natural-mode bases.
+    pub basis: BasisOptions,
     /// Eigen-solver knobs for the natural modes.
     pub eigen: EigenOptions,
 }
@@ -68,7 +77,10 @@ impl Default for FlutterOptions {
             refine_tolerance: 1e-6,
             trusted_fraction: 2.0 / 3.0,
             structural_damping_g: None,
+            hump_warning_share: 0.5,
             full_order_check: false,
+            march: MarchOptions::default(),
+            basis: BasisOptions::default(),
             eigen: EigenOptions::default(),
         }
     }
@@ -119,7 +131,12 @@ impl FlutterOptions {
         {
             return Err(Error::invalid("flutter.structural_damping_g", g, ">= 0"));
         }
-        Ok(())
+        let h = self.hump_warning_share;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Error::invalid("flutter.hump_warning_share", h, "> 0"));
+        }
+        self.march.validate()?;
+        self.basis.validate()
     }
 }
 

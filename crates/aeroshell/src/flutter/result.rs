@@ -189,9 +189,10 @@ pub struct FlutterResult {
     /// The coalescence intervals opening below β_g other than the critical one: humps
     /// whose peak g stays below `structural_damping_g`.
     pub humps: Vec<Coalescence>,
-    /// Where the headline needs care: a hump's peak within a factor 2 of
-    /// `structural_damping_g` (the boundary then depends on the chosen g), a pair complex
-    /// from β = 0⁺ (no onset: β_cr = β_g).
+    /// Where the headline needs care: a hump's peak at or above
+    /// [`super::FlutterOptions::hump_warning_share`] (½) of `structural_damping_g` (the
+    /// boundary then depends on the chosen g), a pair complex from β = 0⁺ (no onset:
+    /// β_cr = β_g).
     pub warnings: Vec<String>,
     /// Every coalescence interval opening below `info.beta_searched`.
     pub coalescences: Vec<Coalescence>,
