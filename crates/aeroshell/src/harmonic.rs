@@ -19,8 +19,8 @@ use faer::MatRef;
 
 /// Modes classified per pass over the table by [`HarmonicTable::dominant_many`]: with
 /// their DOF values interleaved row-major, each table entry is read once per group and
-/// feeds 4 independent multiply-adds (240 modes of a 976-DOF strip: 14.3 ms one by one,
-/// 3.9 ms in fours, 4.2 ms in eights).
+/// feeds 4 independent multiply-adds (four lanes fill the FMA pipeline; eight spill
+/// registers).
 const LANES: usize = 4;
 
 /// One quadrature point of a parallel: weight, field interpolation, harmonics.

@@ -511,8 +511,8 @@ impl Model {
     /// are not), else 0, n, 2n, …; at least up to 13n and 6n, and up to the highest the
     /// strip's ny elements can represent (2 ny multiples of n: each cubic Hermite element
     /// carries about a wave), so that a mode of a higher harmonic is never weighed against
-    /// lower ones only and taken for n (a cyclic strip with ny = 64 kept harmonics 7n–9n of a
-    /// cone as n-wave modes, and its β_cr came out 67 % low).
+    /// lower ones only and taken for n (weighed against 0…6n alone, a cyclic strip with
+    /// ny = 64 takes harmonics 7n–9n of a cone for n-wave modes, its β_cr 67 % low).
     pub fn strip_candidates(&self, n: usize) -> Vec<usize> {
         let top = (2 * self.mesh().ny()).max(6);
         if self.is_quarter_strip() {

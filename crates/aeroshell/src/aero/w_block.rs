@@ -2,8 +2,8 @@
 //!
 //! K1, K2, Kc and C0 act on w only, but share the pattern of K and M, on which about 8
 //! in 9 of their stored entries are zeros. The flutter basis needs just Φᵀ A Φ, and for
-//! that the w–w entries: [`AeroWBlock`] assembles them alone (976-DOF strip: 0.6 ms
-//! against 2.8–4.7 ms for [`crate::Model::aero_operators`]) and stores each operator
+//! that the w–w entries: [`AeroWBlock`] assembles them alone (a fraction of the work of
+//! [`crate::Model::aero_operators`]) and stores each operator
 //! transposed, so that A Φ is a gather along the rows of A ([`spmm_t_into`], vectorised
 //! over columns of Φ). Every entry of A Φ is the sum of the full-pattern scatter
 //! product without its zero terms, in the same order: the projections are bit for bit

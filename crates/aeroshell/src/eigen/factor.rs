@@ -32,8 +32,8 @@ impl ShiftInvert {
     ) -> Result<Self> {
         let shift = shift.unwrap_or_else(|| default_shift(k, m));
         // Supernodal always: faer's flop-ratio rule picks the simplicial (scalar) kernels
-        // for the 1 000-DOF shell strips, whose block solves of 8–16 columns then ran
-        // 10–15 % slower overall (976-DOF strip: 54 modes 52 → 44 ms, 120 modes 96 → 86).
+        // for the 1 000-DOF shell strips, whose block solves of 8–16 columns are faster
+        // on the supernodal (dense-block) kernels.
         let symbolic = factorize_symbolic_cholesky(
             k.symbolic(),
             Side::Lower,

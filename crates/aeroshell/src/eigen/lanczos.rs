@@ -83,9 +83,8 @@ impl Basis {
     /// the older blocks are round-off, and one full pass removes them as well as the
     /// second of two full passes does ("twice is enough": the large cancellation
     /// happens in the first pass, wherever it runs). It halves the reorthogonalisation,
-    /// the largest part of a step on the shell strips (976 DOFs, basis of 300: 1.1 of
-    /// 1.5 ms). A fresh (random) block has components along every block and gets two
-    /// full passes.
+    /// the largest part of a step on the shell strips. A fresh (random) block has
+    /// components along every block and gets two full passes.
     fn reorthogonalise(&self, w: &mut Mat<f64>, par: Par, local_first: bool) -> Mat<f64> {
         let mut coef = Mat::<f64>::zeros(self.dim(), w.ncols());
         for pass in 0..2 {
@@ -179,8 +178,7 @@ pub(crate) fn block_lanczos(
     let room = (n - op.z.ncols()).min(max_dim.max(nev));
     let bsize = start.ncols().min(room).max(1);
     // T at its largest size at once (room + one block; the basis never grows past
-    // room): growing a copy step by step zeroed and copied Σ e² — 20 MB per 120-mode
-    // run on a 976-DOF strip, ≈ 4 % of the solve.
+    // room): growing a copy step by step would zero and copy Σ e² entries.
     let cap = room + bsize;
     let mut basis = Basis {
         q: Vec::new(),
@@ -210,9 +208,9 @@ pub(crate) fn block_lanczos(
     let need = need.min(nev);
     // The first check: 3 × need, but at most need + 12 blocks. A check costs an e × e
     // eigensolve (2–3 steps' worth at e ≈ 300), so it waits until convergence is
-    // likely; measured on 976-DOF shell strips (b = 16) the top `need` pairs converge
-    // at need + 130…280 dimensions whatever need (60, 120, 240 fresh; 120 deflating
-    // 120), so 3 × need checked a fresh 240 at 720 where it had converged by 480.
+    // likely. The top `need` pairs of a shell strip (b = 16) converge at about
+    // need + 130…280 dimensions whatever need, so 3 × need alone would check a large
+    // count long after it has converged: hence the cap at need + 12 blocks.
     let mut next_check = (nev + 2 * bsize.min(nev)).max((3 * need).min(need + 12 * bsize));
     let mut prev: Option<(usize, f64)> = None;
     let mut last_b: Mat<f64>;

@@ -28,8 +28,8 @@ use faer::{Mat, Par};
 #[serde(rename_all = "snake_case")]
 pub enum EigenMethod {
     /// Dense up to [`EigenOptions::dense_limit`] equations, and above it (up to 1200)
-    /// when many modes are wanted (count ≥ n² / 3500, from the measured crossovers:
-    /// 43 modes of 388 DOFs, 143 of 708, 272 of 976); sparse otherwise.
+    /// when many modes are wanted (count ≥ n² / 3500: 43 modes of 388 DOFs, 143 of
+    /// 708, 272 of 976, see [`EigenOptions::dense_limit`]); sparse otherwise.
     #[default]
     Auto,
     /// Dense shift-invert reduction, tridiagonalisation, inverse iteration for the
@@ -45,8 +45,7 @@ pub struct EigenOptions {
     /// Algorithm.
     pub method: EigenMethod,
     /// Largest system always solved densely by `Auto` (default 250: the dense solve
-    /// wins there for any count, 12–240 modes measured); larger ones go dense when
-    /// count ≥ n² / 3500.
+    /// wins there for any count); larger ones go dense when count ≥ n² / 3500.
     pub dense_limit: usize,
     /// Largest accepted relative residual ‖Kφ − ω²Mφ‖ / ‖Kφ‖.
     pub residual_tolerance: f64,
@@ -235,12 +234,11 @@ pub fn modes(
 /// On the sparse path the prior vectors, mapped into the Jacobi-scaled space
 /// (φ̃ = D⁻¹ φ; M̃-orthonormality is kept), are deflated from the Lanczos operator
 /// like zero modes and joined into the final Rayleigh–Ritz, so only the
-/// `count − prior.len()` new pairs converge. Measured on flutter's basis ladder of
-/// the 976-DOF steel cylinder strip (n = 6, 16, 20; 1 core): 240 modes from 120
-/// take 123–127 ms against 288–291 fresh (the Lanczos basis 368 vectors, not 720);
-/// 120 from 54 take 98, 82, 72 ms against 99, 94, 94 (the Lanczos still needs
-/// 290–350 vectors: beyond the wanted pairs a tail of ≈ 230–280 that does not
-/// shrink with them). The result passes the same residual check;
+/// `count − prior.len()` new pairs converge (the Lanczos basis is that of the new
+/// pairs plus a tail of ≈ 230–280 vectors that does not shrink with them: extending
+/// pays where many pairs are kept, 120 → 240, more than for a small prior). The
+/// `strip/extend120to240` bench of `benches/benches/eigen.rs` measures it against
+/// `strip/fresh240`. The result passes the same residual check;
 /// when it misses (or fails) the fresh [`modes`] solve, with its retries, runs
 /// instead. Other paths (dense, or a prior not smaller than `count`) are [`modes`].
 pub fn modes_extending(
@@ -301,19 +299,19 @@ pub fn modes_extending(
 ///
 /// The dense solve costs ≈ n³ whatever the count (the tridiagonalisation of C
 /// dominates), the Lanczos grows with the count (basis ≈ 2–4 × count, full
-/// reorthogonalisation). Measured single-core crossovers: 6 × 6 plate, 388 DOFs, at
-/// ≈ 27 modes (12.9 vs 12.8 ms; 54 modes 14 vs 22 ms); 8 × 8 plate, 708 DOFs, at
-/// ≈ 120 (67 vs 65 ms; 180 modes 73 vs 131 ms); 20 × 4 cylinder strip, 976 DOFs,
-/// whose zero-frequency mode costs the dense path a second factorization, beyond 240
-/// (347 vs 298 ms). count = n² / 3500 (43, 143, 272 modes) stays on the safe side of
-/// all three; up to 250 DOFs the dense path won at every count tried (12–240).
+/// reorthogonalisation). The single-core crossovers lie near 27 modes of a 6 × 6 plate
+/// (388 DOFs), 120 of an 8 × 8 plate (708 DOFs) and beyond 240 of a 20 × 4 cylinder
+/// strip (976 DOFs, whose zero-frequency mode costs the dense path a second
+/// factorization); count = n² / 3500 (43, 143, 272 modes) stays on the safe side of
+/// all three, and up to 250 DOFs the dense path wins at every count.
 pub(crate) fn auto_dense(n: usize, count: usize, dense_limit: usize) -> bool {
     n <= dense_limit || (n <= DENSE_AUTO_MAX && count * DENSE_COUNT_DIVISOR >= n * n)
 }
 
 /// See [`auto_dense`].
 const DENSE_COUNT_DIVISOR: usize = 3500;
-/// Largest system `Auto` solves densely for many modes (measured up to 976 DOFs).
+/// Largest system `Auto` solves densely for many modes (the crossovers are known up to
+/// 976 DOFs).
 const DENSE_AUTO_MAX: usize = 1200;
 
 /// [`dense_modes`] of sparse K, M at the default σ (products with the sparse

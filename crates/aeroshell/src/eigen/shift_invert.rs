@@ -19,8 +19,8 @@ use faer::{Mat, MatRef, Par};
 /// Block size of the Lanczos and of the zero-mode probe for `count` wanted pairs of
 /// an n-DOF problem: large problems take 16 (two solve groups, one per core, and a
 /// solve per column ≈ 6× cheaper than single right-hand sides); small ones 8 for up to
-/// 24 pairs (measured 15–20 % faster than 12–16), count / 2 up to 16 beyond (smaller
-/// blocks there cost margin on the residuals of the top pairs).
+/// 24 pairs (faster than 12–16 there), count / 2 up to 16 beyond (smaller blocks there
+/// cost margin on the residuals of the top pairs).
 fn block_size(count: usize, n: usize) -> usize {
     if n > 20_000 {
         16
@@ -230,8 +230,7 @@ enum Known<'a> {
 /// merged in by ω²). P Y ⟂_M Z exactly, and Zᵀ K P Y = Rᵀ P Y with R the prior
 /// residuals, so dropping that coupling moves the new ω² by O(‖R‖²/gap) and leaves
 /// them residuals of order ‖R‖ (≤ 1e-8), while the projection of count + guard
-/// vectors instead of 2 count + guard costs a quarter (976-DOF strip, 120 → 240 modes:
-/// 20 → 5 ms).
+/// vectors instead of 2 count + guard costs about a quarter.
 #[allow(clippy::too_many_arguments)]
 fn deflated_modes(
     si: &ShiftInvert,
