@@ -38,7 +38,7 @@ fn main() {
         edge.name()
     );
     println!(
-        "| panel | mesh | ω*1 | ω*2 | ω*3 | ω*4 | β*cr first (modes, strength) | ω*cr | β* first strong (modes) | modes used, converged | history β*(N) | s |"
+        "| panel | mesh | ω*1 | ω*2 | ω*3 | ω*4 | β*cr (modes, peak g) | ω*cr | β*g | modes used, converged | history β*(N) | s |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (kind, layup) in [

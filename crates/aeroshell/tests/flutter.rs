@@ -121,7 +121,7 @@ fn seed_table2_against_ritz() {
 
 /// A complex interval that one march step would span is found: the clamped [0] plate of
 /// the seed's Fig. 1 (E1/E2 = 5) has modes 3–4 complex from β ≈ 104 to 132 (a weak hump,
-/// peak g ≈ 2.5e-3), before the strong modes 1–3 onset at ≈ 287.5. One march step can
+/// peak g ≈ 7e-3), before the strong modes 1–3 onset at ≈ 287.5. One march step can
 /// span the whole interval (from 35 to 141, the pair swapped). At g = 0 the hump is β_cr
 /// at every count of the loop from 12 on (within 0.5 %); at the default g = 0.01 it is a
 /// hump below β_g, listed with its peak, and β_cr is the strong onset. Against the
