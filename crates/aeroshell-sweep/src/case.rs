@@ -22,18 +22,23 @@ mod sweep_serde;
 #[cfg(test)]
 pub(crate) mod testing;
 
-pub use aero::{AeroDamping, AeroSpec};
-pub use boundary::{BoundarySpec, Edge, EdgeCondition};
+pub use aero::AeroSpec;
+pub use boundary::{BoundarySpec, Edge};
 pub use expected::{DEFAULT_REL_TOL, ExpectedSpec, QUANTITIES, is_quantity};
 pub use flutter::FlutterSpec;
 pub use geometry::{GeometryKind, GeometrySpec};
 pub use laminate::{LaminateSpec, PlySpec};
 pub use material::MaterialSpec;
-pub use model::{CircumferentialModel, MeshSpec, ModesSpec, ShellSpec};
+pub use model::{MeshSpec, ModesSpec, ShellSpec, circumferential_name};
 pub use plan::{Point, minimize_groups, plan};
 pub use sweep::{
     MAX_POINTS, SweepAxis, SweepSpec, SweepValue, SweepValues, display_key, parse_range,
 };
+
+/// The core's enums, read straight from the case file (their serde names are the
+/// case-format.md spellings).
+pub use aeroshell::CircumferentialModel;
+pub use aeroshell::mesh::EdgeCondition;
 
 use aeroshell::laminate::Laminate;
 use serde::{Deserialize, Serialize};
@@ -185,9 +190,7 @@ impl Case {
         self.flutter.validate()?;
         // formulation.md: the symmetric strip is right only with flow along the generator.
         let psi = self.aero.flow_angle_deg;
-        if kind.is_revolution()
-            && !aeroshell::CircumferentialModel::from(self.shell.model()).takes_flow_angle(psi)
-        {
+        if kind.is_revolution() && !self.shell.model().takes_flow_angle(psi) {
             return Err(check::invalid(
                 "aero.flow_angle_deg",
                 psi,

@@ -2,34 +2,43 @@
 //! model options, flow and flutter options. Absent mesh sizes and mode counts stay `None`
 //! so that the core picks its converged defaults.
 
-use crate::case::{AeroDamping, Case, CaseError, Edge, EdgeCondition, GeometryKind};
+use crate::case::{Case, CaseError, Edge, GeometryKind};
 use aeroshell::eigen::EigenOptions;
-use aeroshell::flutter::{self, Flow, FlutterOptions};
+use aeroshell::flutter::{Flow, FlutterOptions};
 use aeroshell::laminate::Laminate;
-use aeroshell::mesh::{self, Boundary};
+use aeroshell::mesh::{Boundary, EdgeCondition};
 use aeroshell::{Geometry, ModelOptions};
 use faer::Par;
 
-/// Everything the core needs for one point.
-pub type CoreInputs = (
-    Geometry,
-    Laminate,
-    Boundary,
-    ModelOptions,
-    Flow,
-    FlutterOptions,
-);
+/// Everything the core needs for one point: the model's inputs
+/// (`aeroshell::Model::new(geometry, laminate, boundary, model)`), the flow and the
+/// flutter options.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoreInputs {
+    /// The surface and its dimensions.
+    pub geometry: Geometry,
+    /// The wall.
+    pub laminate: Laminate,
+    /// The edge conditions.
+    pub boundary: Boundary,
+    /// Mesh, n and circumferential model.
+    pub model: ModelOptions,
+    /// Flow angle, curvature correction and damping.
+    pub flow: Flow,
+    /// Modal basis and β search.
+    pub flutter: FlutterOptions,
+}
 
 /// The core inputs of one analysis (`case.sweep` is ignored: pass a plan point's case).
 pub fn build(case: &Case) -> Result<CoreInputs, CaseError> {
-    Ok((
-        geometry(case)?,
-        case.laminate()?,
-        boundary(case)?,
-        model_options(case),
-        flow(case),
-        flutter_options(case),
-    ))
+    Ok(CoreInputs {
+        geometry: geometry(case)?,
+        laminate: case.laminate()?,
+        boundary: boundary(case)?,
+        model: model_options(case),
+        flow: flow(case),
+        flutter: flutter_options(case),
+    })
 }
 
 /// The core geometry.
@@ -72,25 +81,15 @@ pub fn geometry(case: &Case) -> Result<Geometry, CaseError> {
     })
 }
 
-/// The core edge condition.
-pub fn edge_condition(c: EdgeCondition) -> mesh::EdgeCondition {
-    match c {
-        EdgeCondition::Clamped => mesh::EdgeCondition::Clamped,
-        EdgeCondition::SimplySupported => mesh::EdgeCondition::SimplySupported,
-        EdgeCondition::SimplySupportedImmovable => mesh::EdgeCondition::SimplySupportedImmovable,
-        EdgeCondition::Free => mesh::EdgeCondition::Free,
-    }
-}
-
 /// The core boundary; shells of revolution have no y edges (the core sets them from the
 /// circumferential model), so they are given as free.
 pub fn boundary(case: &Case) -> Result<Boundary, CaseError> {
     let revolution = case.geometry.kind.is_revolution();
-    let get = |e: Edge| -> Result<mesh::EdgeCondition, CaseError> {
+    let get = |e: Edge| -> Result<EdgeCondition, CaseError> {
         if revolution && matches!(e, Edge::Y0 | Edge::Y1) {
-            return Ok(mesh::EdgeCondition::Free);
+            return Ok(EdgeCondition::Free);
         }
-        case.boundary.edge(e).map(edge_condition).ok_or_else(|| {
+        case.boundary.edge(e).ok_or_else(|| {
             let k = format!("{e:?}").to_lowercase();
             crate::case::check::invalid(
                 "boundary.edges",
@@ -113,7 +112,7 @@ pub fn model_options(case: &Case) -> ModelOptions {
         nx: case.mesh.nx.map(|v| v as usize),
         ny: case.mesh.ny.map(|v| v as usize),
         n: case.shell.n.map(|v| v as usize),
-        circumferential: case.shell.model().into(),
+        circumferential: case.shell.model(),
         quadrature: None,
         memory_limit: None,
     }
@@ -125,13 +124,7 @@ pub fn flow(case: &Case) -> Flow {
     Flow {
         flow_angle_deg: a.flow_angle_deg,
         curvature_mach: if a.curvature_correction { a.mach } else { None },
-        damping: match a.damping_model() {
-            AeroDamping::Off => None,
-            AeroDamping::Mu(mu) => Some(flutter::AeroDamping::Mu(mu)),
-            AeroDamping::MachVelocity { mach, velocity } => {
-                Some(flutter::AeroDamping::MachVelocity { mach, velocity })
-            }
-        },
+        damping: a.damping_model(),
         damping_ratio: case.modes.damping_ratio,
     }
 }
@@ -160,7 +153,14 @@ mod tests {
     #[test]
     fn plate_maps_to_core_inputs() {
         let c = Case::from_toml_str(PLATE).unwrap();
-        let (g, lam, b, mo, fl, fo) = build(&c).unwrap();
+        let CoreInputs {
+            geometry: g,
+            laminate: lam,
+            boundary: b,
+            model: mo,
+            flow: fl,
+            flutter: fo,
+        } = build(&c).unwrap();
         assert_eq!(
             g,
             Geometry::Plate {
@@ -169,8 +169,8 @@ mod tests {
             }
         );
         assert_eq!(lam.plies().len(), 8);
-        assert_eq!(b.x0, mesh::EdgeCondition::SimplySupported);
-        assert_eq!(b.y1, mesh::EdgeCondition::Clamped);
+        assert_eq!(b.x0, EdgeCondition::SimplySupported);
+        assert_eq!(b.y1, EdgeCondition::Clamped);
         assert_eq!((mo.nx, mo.ny, mo.n), (Some(6), Some(6), None));
         assert_eq!((fl.curvature_mach, fl.damping), (None, None));
         assert_eq!(
@@ -183,9 +183,16 @@ mod tests {
     fn cone_maps_n_model_and_damping() {
         let c = Case::from_toml_str(CONE).unwrap();
         let p = &plan(&c).unwrap()[5];
-        let (g, _, b, mo, fl, fo) = build(&p.case).unwrap();
+        let CoreInputs {
+            geometry: g,
+            boundary: b,
+            model: mo,
+            flow: fl,
+            flutter: fo,
+            ..
+        } = build(&p.case).unwrap();
         assert!(matches!(g, Geometry::Cone { semi_vertex_deg, .. } if semi_vertex_deg == 10.0));
-        assert_eq!(b.y0, mesh::EdgeCondition::Free);
+        assert_eq!(b.y0, EdgeCondition::Free);
         assert_eq!(mo.n, Some(10));
         assert_eq!(
             mo.circumferential,
@@ -202,7 +209,7 @@ mod tests {
         assert_eq!(f.curvature_mach, Some(3.0));
         assert_eq!(
             f.damping,
-            Some(flutter::AeroDamping::MachVelocity {
+            Some(aeroshell::flutter::AeroDamping::MachVelocity {
                 mach: 3.0,
                 velocity: 2.0e4
             })

@@ -87,7 +87,7 @@ fn setup(point: &Point, integer: &[String]) -> PointSetup {
             .edge(e)
             .map_or("free".to_string(), |c| c.name().to_string())
     };
-    use crate::case::{CircumferentialModel::SymmetricStrip, Edge};
+    use crate::case::{CircumferentialModel::SymmetricStrip, Edge, circumferential_name};
     let side = |e| match (revolution, circ) {
         (false, _) => edge(e),
         (true, SymmetricStrip) => "symmetry".to_string(),
@@ -106,7 +106,7 @@ fn setup(point: &Point, integer: &[String]) -> PointSetup {
         index: point.index,
         params,
         scales: case.laminate().ok().map(|l| Scales::of(case, &l)),
-        circumferential_model: revolution.then(|| circ.name().to_string()),
+        circumferential_model: revolution.then(|| circumferential_name(circ).to_string()),
         boundary: BoundaryNames {
             x0: edge(Edge::X0),
             x1: edge(Edge::X1),
@@ -131,8 +131,10 @@ fn panic_message(p: Box<dyn std::any::Any + Send>) -> String {
 type Structure = (Model, FlutterOptions);
 
 fn structure(case: &Case) -> Result<Structure, String> {
-    let (g, lam, b, mo, _, fo) = model::build(case).map_err(|e| e.to_string())?;
-    let m = Model::new(g, lam, b, mo).map_err(|e| e.to_string())?;
+    let core = model::build(case).map_err(|e| e.to_string())?;
+    let fo = core.flutter;
+    let m = Model::new(core.geometry, core.laminate, core.boundary, core.model)
+        .map_err(|e| e.to_string())?;
     // A case asking for more modes than the mesh has DOFs hears so with its mesh.
     if let Some(count) = fo.modes
         && count > m.dofs()
@@ -161,8 +163,13 @@ fn flutter(
     setup: &PointSetup,
     detail: bool,
 ) -> Result<Outcome, CaseError> {
-    let (_, lam, _, _, flow, fo) = model::build(&point.case)?;
-    let scales = Scales::of(&point.case, &lam);
+    let model::CoreInputs {
+        laminate,
+        flow,
+        flutter: fo,
+        ..
+    } = model::build(&point.case)?;
+    let scales = Scales::of(&point.case, &laminate);
     // A coalescence diagram shows the loci past the flutter onset.
     let extend = if detail {
         Some(DIAGRAM_EXTENSION)

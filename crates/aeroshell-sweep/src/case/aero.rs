@@ -2,6 +2,7 @@
 
 use super::CaseError;
 use super::check::{finite, invalid, positive_opt};
+use aeroshell::flutter::{AeroDamping, Flow};
 use serde::{Deserialize, Serialize};
 
 /// Piston-theory settings (formulation.md, "Aerodynamics").
@@ -31,44 +32,23 @@ pub struct AeroSpec {
     pub beta_max: Option<f64>,
 }
 
-/// How the aerodynamic damping is defined.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum AeroDamping {
-    /// No aerodynamic damping.
-    Off,
-    /// A given μ.
-    Mu(f64),
-    /// μ = β (M∞² − 2)/((M∞² − 1) V), proportional to β.
-    MachVelocity {
-        /// M∞.
-        mach: f64,
-        /// V.
-        velocity: f64,
-    },
-}
-
 impl AeroSpec {
-    /// The damping model (meaningful after [`AeroSpec::validate`]).
-    pub fn damping_model(&self) -> AeroDamping {
+    /// The core's damping model, `None` without aerodynamic damping (meaningful after
+    /// [`AeroSpec::validate`]).
+    pub fn damping_model(&self) -> Option<AeroDamping> {
         match (self.damping, self.mu, self.mach, self.velocity) {
-            (false, ..) => AeroDamping::Off,
-            (true, Some(mu), ..) => AeroDamping::Mu(mu),
+            (false, ..) => None,
+            (true, Some(mu), ..) => Some(AeroDamping::Mu(mu)),
             (true, None, Some(mach), Some(velocity)) => {
-                AeroDamping::MachVelocity { mach, velocity }
+                Some(AeroDamping::MachVelocity { mach, velocity })
             }
-            _ => AeroDamping::Off,
+            _ => None,
         }
     }
 
     /// Checks values and the keys each option needs.
     pub fn validate(&self) -> Result<(), CaseError> {
-        if finite("aero.flow_angle_deg", self.flow_angle_deg)?.abs() > 720.0 {
-            return Err(invalid(
-                "aero.flow_angle_deg",
-                self.flow_angle_deg,
-                "in [-720, 720] degrees",
-            ));
-        }
+        Flow::check_angle(self.flow_angle_deg)?;
         if let Some(m) = self.mach
             && finite("aero.mach", m)? <= 1.0
         {
@@ -125,7 +105,7 @@ mod tests {
     #[test]
     fn rules() {
         AeroSpec::default().validate().unwrap();
-        assert_eq!(AeroSpec::default().damping_model(), AeroDamping::Off);
+        assert_eq!(AeroSpec::default().damping_model(), None);
         let a = AeroSpec {
             mach: Some(0.8),
             ..Default::default()
@@ -164,10 +144,10 @@ mod tests {
         };
         assert_eq!(
             a.damping_model(),
-            AeroDamping::MachVelocity {
+            Some(AeroDamping::MachVelocity {
                 mach: 2.0,
                 velocity: 1.0e4
-            }
+            })
         );
         let a = AeroSpec {
             mu: Some(0.002),
@@ -179,7 +159,7 @@ mod tests {
             mach: None,
             ..a
         };
-        assert_eq!(a.damping_model(), AeroDamping::Mu(0.002));
+        assert_eq!(a.damping_model(), Some(AeroDamping::Mu(0.002)));
         let a = AeroSpec {
             flow_angle_deg: f64::NAN,
             ..Default::default()

@@ -3,33 +3,8 @@
 use super::CaseError;
 use super::GeometryKind;
 use super::check::{invalid, quoted};
+use aeroshell::mesh::EdgeCondition;
 use serde::{Deserialize, Serialize};
-
-/// An edge condition (formulation.md, "Boundary conditions").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EdgeCondition {
-    /// u = v = w = ∂w/∂n = 0.
-    Clamped,
-    /// w = 0 and the tangential displacement along the edge = 0 (S2 at shell ends).
-    SimplySupported,
-    /// u = v = w = 0 (S1).
-    SimplySupportedImmovable,
-    /// Nothing constrained.
-    Free,
-}
-
-impl EdgeCondition {
-    /// The name as written in a case file.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Clamped => "clamped",
-            Self::SimplySupported => "simply_supported",
-            Self::SimplySupportedImmovable => "simply_supported_immovable",
-            Self::Free => "free",
-        }
-    }
-}
 
 /// An edge: α1 = 0 (`X0`), α1 = a (`X1`), α2 = 0 (`Y0`), α2 = b (`Y1`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

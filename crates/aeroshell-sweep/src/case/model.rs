@@ -3,6 +3,7 @@
 use super::CaseError;
 use super::GeometryKind;
 use super::check::{absent, at_least, finite, invalid, quoted};
+use aeroshell::CircumferentialModel;
 use serde::{Deserialize, Serialize};
 
 /// Elements along α1 and α2; absent values are chosen by the solver for convergence.
@@ -64,37 +65,12 @@ impl ModesSpec {
     }
 }
 
-/// How a full shell of revolution is modelled around the circumference (formulation.md).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum CircumferentialModel {
-    /// A strip π/n wide with symmetry conditions (the seed's model).
-    #[default]
-    SymmetricStrip,
-    /// A strip 2π/n wide with cyclic conditions (exact for any laminate).
-    CyclicStrip,
-    /// The full 2π mesh.
-    Full,
-}
-
-impl From<CircumferentialModel> for aeroshell::CircumferentialModel {
-    fn from(m: CircumferentialModel) -> Self {
-        match m {
-            CircumferentialModel::SymmetricStrip => Self::SymmetricStrip,
-            CircumferentialModel::CyclicStrip => Self::CyclicStrip,
-            CircumferentialModel::Full => Self::Full,
-        }
-    }
-}
-
-impl CircumferentialModel {
-    /// The name as written in a case file.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::SymmetricStrip => "symmetric_strip",
-            Self::CyclicStrip => "cyclic_strip",
-            Self::Full => "full",
-        }
+/// The case-file name of a circumferential model (its serialized name).
+pub fn circumferential_name(m: CircumferentialModel) -> &'static str {
+    match m {
+        CircumferentialModel::SymmetricStrip => "symmetric_strip",
+        CircumferentialModel::CyclicStrip => "cyclic_strip",
+        CircumferentialModel::Full => "full",
     }
 }
 
@@ -123,13 +99,17 @@ impl ShellSpec {
             absent("shell.n", self.n, &why)?;
             return absent(
                 "shell.circumferential_model",
-                self.circumferential_model.map(|m| quoted(m.name())),
+                self.circumferential_model
+                    .map(|m| quoted(circumferential_name(m))),
                 &why,
             );
         }
         at_least("shell.n", self.n, 1)?;
         let model = self.model();
-        let why = format!("for circumferential_model = \"{}\"", model.name());
+        let why = format!(
+            "for circumferential_model = \"{}\"",
+            circumferential_name(model)
+        );
         match model {
             CircumferentialModel::Full => absent(
                 "shell.n",

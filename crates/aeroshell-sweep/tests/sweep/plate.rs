@@ -261,10 +261,10 @@ fn the_case_runner_and_the_core_study_agree() {
         let out = run_case(&case, &RunOptions::default()).unwrap();
         let p = &out.points[0];
         let point = aeroshell_sweep::plan(&case).unwrap().remove(0).case;
-        let (g, lam, b, mo, flow, fo) = aeroshell_sweep::model::build(&point).unwrap();
-        let model = aeroshell::Model::new(g, lam, b, mo).unwrap();
+        let c = aeroshell_sweep::model::build(&point).unwrap();
+        let model = aeroshell::Model::new(c.geometry, c.laminate, c.boundary, c.model).unwrap();
         let (r, verdict) = model
-            .flutter_converged(&flow, &fo, &StudyOptions::default())
+            .flutter_converged(&c.flow, &c.flutter, &StudyOptions::default())
             .unwrap();
         let v = verdict.expect("a studied point");
         assert_eq!(r.beta_g, p.beta_g);

@@ -50,12 +50,11 @@ impl Flow {
         self.damping.is_some() || self.damping_ratio > 0.0
     }
 
-    /// Checks the flow parameters.
-    pub fn validate(&self) -> Result<()> {
-        let psi = crate::error::finite("aero.flow_angle_deg", self.flow_angle_deg)?;
-        // Two turns either way leave room for offset arithmetic (ψ + 90°, ψ − 360°);
-        // beyond is a typo, and far beyond cos ψ and sin ψ carry no digits (1e300 was
-        // accepted).
+    /// A flow angle ψ (degrees) is finite and within two turns either way: room for
+    /// offset arithmetic (ψ + 90°, ψ − 360°); beyond is a typo, and far beyond cos ψ and
+    /// sin ψ carry no digits. The case reader checks `aero.flow_angle_deg` with it too.
+    pub fn check_angle(flow_angle_deg: f64) -> Result<f64> {
+        let psi = crate::error::finite("aero.flow_angle_deg", flow_angle_deg)?;
         if psi.abs() > 720.0 {
             return Err(Error::invalid(
                 "aero.flow_angle_deg",
@@ -63,6 +62,12 @@ impl Flow {
                 "in [-720, 720] degrees",
             ));
         }
+        Ok(psi)
+    }
+
+    /// Checks the flow parameters.
+    pub fn validate(&self) -> Result<()> {
+        Self::check_angle(self.flow_angle_deg)?;
         if let Some(m) = self.curvature_mach
             && !(m.is_finite() && m > 1.0)
         {

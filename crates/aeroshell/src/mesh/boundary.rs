@@ -7,7 +7,8 @@
 use crate::element::{FIELD_U, FIELD_V, FIELD_W};
 use crate::error::{Error, Result};
 
-/// What an edge is held by.
+/// What an edge is held by. Serialized by its case-file name; `Symmetry` and
+/// `Antisymmetry` are set by the model on strip edges and never read from input.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EdgeCondition {
@@ -21,10 +22,12 @@ pub enum EdgeCondition {
     Free,
     /// Plane of symmetry: ∂u_t/∂n = ∂w/∂n = 0 and the normal in-plane displacement = 0
     /// (the straight edges of a symmetric shell strip).
+    #[serde(skip_deserializing)]
     Symmetry,
     /// Plane of antisymmetry: w = 0 and the tangential in-plane displacement = 0 along
     /// the edge, ∂u_n/∂n = 0 (the far edge θ = π/2n of a quarter-wave strip: u and w are
     /// odd about it, v even).
+    #[serde(skip_deserializing)]
     Antisymmetry,
 }
 
