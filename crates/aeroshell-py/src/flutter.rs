@@ -131,16 +131,12 @@ pub(crate) fn flutter<'py>(
     let (flow, opts) = req.to_core(model.dofs())?;
     let converge = req.converge;
     let v = run(py, || -> Result<Value, Error> {
-        if !converge {
-            let mut v = result_json(model, &model.flutter(&flow, &opts)?)?;
-            if let Value::Object(o) = &mut v {
-                o.insert("mesh_converged".into(), Value::Null);
-                o.insert("mesh_history".into(), Value::Null);
-            }
-            return Ok(v);
-        }
-        let study = aeroshell::study::StudyOptions::default();
-        let (r, verdict) = model.flutter_converged(&flow, &opts, &study)?;
+        let (r, verdict) = if converge {
+            let study = aeroshell::study::StudyOptions::default();
+            model.flutter_converged(&flow, &opts, &study)?
+        } else {
+            (model.flutter(&flow, &opts)?, None)
+        };
         let mut v = result_json(model, &r)?;
         if let Value::Object(o) = &mut v {
             o.insert(

@@ -22,7 +22,7 @@
 //! Closed forms on two modes are in [`TwoModes`] and its tests.
 
 use super::Wall;
-use super::numerics::{COMPLEX_TOL, ModalFlutter, eigenvalues_seq, select};
+use super::numerics::{COMPLEX_TOL, ModalFlutter, eigenvalues_seq};
 use super::ritz_panel::{PanelGeom, family_matrices};
 use super::ritz_plate::PlateRitz;
 use super::ritz_shell::{ShellGeom, ShellRitz};
@@ -593,32 +593,7 @@ impl PlateRitz {
         beta_max: f64,
         samples: usize,
     ) -> Option<GBoundary> {
-        let mut blocks: Vec<ModalFlutter> = self
-            .symmetry_classes(wall, flow_angle_deg)
-            .iter()
-            .map(|idx| {
-                let (k, m, ka) = (
-                    select(&self.k, idx),
-                    select(&self.m, idx),
-                    select(&self.ka, idx),
-                );
-                ModalFlutter::new(&k, &m, &ka, n_modes)
-            })
-            .collect();
-        let mut all_w2: Vec<f64> = blocks
-            .iter()
-            .flat_map(|s| s.omega2.iter().copied())
-            .collect();
-        all_w2.sort_by(f64::total_cmp);
-        if let Some(n) = n_modes {
-            let cut = all_w2[n.min(all_w2.len()) - 1];
-            for s in blocks.iter_mut() {
-                let keep = s.omega2.iter().filter(|&&l| l <= cut).count();
-                *s = s.truncated(keep);
-            }
-            all_w2.truncate(n);
-        }
-        blocks.retain(|s| !s.omega2.is_empty());
+        let (blocks, all_w2) = self.modal_blocks(wall, flow_angle_deg, n_modes);
         let cut = trusted_cut(&all_w2, trusted_fraction);
         required_damping_blocks(&blocks, g, cut, beta_max, samples)
     }

@@ -353,22 +353,24 @@ pub fn curved_frequencies(
 }
 
 impl PlateRitz {
-    /// The search of [`plate_flutter_at_least`] on these matrices (assembled for
-    /// `flow_angle_deg`).
-    pub fn flutter_at_least(
+    /// The modal systems of the symmetry classes at flow angle ψ, truncated to the lowest
+    /// `n_modes` natural modes overall (empty classes dropped), and those modes' ω²
+    /// ascending.
+    pub fn modal_blocks(
         &self,
         wall: &Wall,
         flow_angle_deg: f64,
         n_modes: Option<usize>,
-        min_strength: f64,
-        trusted_fraction: f64,
-    ) -> Option<Coalescence> {
-        let (r, a, b) = (self, self.a, self.b);
-        let classes = r.symmetry_classes(wall, flow_angle_deg);
-        let mut systems: Vec<ModalFlutter> = classes
+    ) -> (Vec<ModalFlutter>, Vec<f64>) {
+        let mut systems: Vec<ModalFlutter> = self
+            .symmetry_classes(wall, flow_angle_deg)
             .iter()
             .map(|idx| {
-                let (k, m, ka) = (select(&r.k, idx), select(&r.m, idx), select(&r.ka, idx));
+                let (k, m, ka) = (
+                    select(&self.k, idx),
+                    select(&self.m, idx),
+                    select(&self.ka, idx),
+                );
                 ModalFlutter::new(&k, &m, &ka, n_modes)
             })
             .collect();
@@ -387,6 +389,23 @@ impl PlateRitz {
             all_w2.truncate(n);
         }
         systems.retain(|s| !s.omega2.is_empty());
+        (systems, all_w2)
+    }
+}
+
+impl PlateRitz {
+    /// The search of [`plate_flutter_at_least`] on these matrices (assembled for
+    /// `flow_angle_deg`).
+    pub fn flutter_at_least(
+        &self,
+        wall: &Wall,
+        flow_angle_deg: f64,
+        n_modes: Option<usize>,
+        min_strength: f64,
+        trusted_fraction: f64,
+    ) -> Option<Coalescence> {
+        let (a, b) = (self.a, self.b);
+        let (systems, all_w2) = self.modal_blocks(wall, flow_angle_deg, n_modes);
         let psi = flow_angle_deg.to_radians();
         let len = a * psi.cos().abs() + b * psi.sin().abs();
         let beta_scale = wall.i0 * len * all_w2[0];

@@ -22,18 +22,7 @@ fn flutter_at_g(
     psi: f64,
     g: Option<f64>,
 ) -> FlutterResult {
-    square_plate(lam, edge, nx)
-        .flutter(
-            &Flow {
-                flow_angle_deg: psi,
-                ..Default::default()
-            },
-            &FlutterOptions {
-                structural_damping_g: g,
-                ..Default::default()
-            },
-        )
-        .unwrap()
+    flutter_at(&square_plate(lam, edge, nx), psi, g)
 }
 
 /// λ = β a³ / D and k = ω a² √(ρh/D) of an isotropic plate (a = 10).

@@ -53,22 +53,7 @@ fn plate(m: Material, angles: &[f64], h: f64, edge: EdgeCondition, mesh: Option<
     .unwrap()
 }
 
-/// The default flutter search at flow angle ψ and structural damping `g` (`None`: the
-/// default 0.01).
-fn solve(model: &Model, psi: f64, g: Option<f64>) -> FlutterResult {
-    model
-        .flutter(
-            &Flow {
-                flow_angle_deg: psi,
-                ..Default::default()
-            },
-            &FlutterOptions {
-                structural_damping_g: g,
-                ..Default::default()
-            },
-        )
-        .unwrap()
-}
+use super::support::flutter_at as solve;
 
 /// The reference for a 10 × 10 plate: p × p Jacobi functions per field, the lowest 90
 /// modes, the top third untrusted (the core's `trusted_fraction`), a uniform scan of

@@ -75,3 +75,20 @@ pub fn seed_strip(lam: Laminate, n: usize) -> Model {
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
+
+/// The default flutter search of `model` at flow angle ψ and structural damping `g`
+/// (`None`: the default).
+pub fn flutter_at(model: &Model, psi: f64, g: Option<f64>) -> aeroshell::flutter::FlutterResult {
+    model
+        .flutter(
+            &aeroshell::flutter::Flow {
+                flow_angle_deg: psi,
+                ..Default::default()
+            },
+            &aeroshell::flutter::FlutterOptions {
+                structural_damping_g: g,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+}
