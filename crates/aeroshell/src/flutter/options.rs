@@ -1,7 +1,6 @@
 //! Knobs of the flutter search.
 
 use super::Flow;
-use super::bases::BasisOptions;
 use super::march::MarchOptions;
 use crate::eigen::EigenOptions;
 use crate::error::{Error, Result};
@@ -147,5 +146,76 @@ pub(super) fn check_extension(extend_past_boundary: Option<f64>) -> Result<()> {
             Err(Error::invalid("flutter.extend_past_boundary", x, ">= 1"))
         }
         _ => Ok(()),
+    }
+}
+
+/// Growth of the natural-mode bases of [`super::FlutterBases`] (all counts of modes, or
+/// factors on them).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct BasisOptions {
+    /// The first basis of the ladder is the mode-count loop's count of this index
+    /// (0-based), the next ones every other count after it, so that each basis ends on a
+    /// count of the loop (3: 27, 60, 120 modes by default).
+    pub first_rung: usize,
+    /// [`BasisOptions::first_rung`] of a strip on the sparse path. A strip keeps only
+    /// 15–28 % of its modes (the rest are the harmonics 0, 2n, 3n, …), and the Lanczos
+    /// needs about count + 230 vectors whatever the count (the clustered tail), so it
+    /// starts higher (5: 120, 240 modes by default).
+    pub strip_first_rung: usize,
+    /// A strip computes this many × the modes its loop counts, so that enough n-wave
+    /// modes remain once the other harmonics are left out.
+    pub strip_factor: usize,
+    /// At most this many strip bases follow the ladder, each sized from the one below it
+    /// ([`BasisSize::FromBelow`]), while the loop has not converged and fewer than
+    /// `max_modes` modes are kept.
+    pub strip_extensions: usize,
+    /// A strip basis holds at most this many × `max_modes` modes (and the DOFs): the
+    /// bound on the cost of the growth.
+    pub strip_max_factor: usize,
+    /// Modes added to a size scaled from the share kept so far (its estimate is that of
+    /// the basis below, which may keep a smaller share).
+    pub size_margin: usize,
+    /// With a fixed count that the natural modes do not yet hold, the next basis has at
+    /// least this many × the modes of the last.
+    pub min_growth: usize,
+    /// The same when the last basis kept no mode to scale from.
+    pub blind_growth: usize,
+}
+
+impl Default for BasisOptions {
+    fn default() -> Self {
+        Self {
+            first_rung: 3,
+            strip_first_rung: 5,
+            strip_factor: 2,
+            strip_extensions: 3,
+            strip_max_factor: 4,
+            size_margin: 8,
+            min_growth: 2,
+            blind_growth: 4,
+        }
+    }
+}
+
+impl BasisOptions {
+    /// Checks the knobs: the factors at least 1 (`min_growth` and `blind_growth` at
+    /// least 2, so that a basis that falls short grows).
+    pub fn validate(&self) -> Result<()> {
+        for (key, v, min) in [
+            ("strip_factor", self.strip_factor, 1),
+            ("strip_max_factor", self.strip_max_factor, 1),
+            ("min_growth", self.min_growth, 2),
+            ("blind_growth", self.blind_growth, 2),
+        ] {
+            if v < min {
+                return Err(Error::invalid(
+                    format!("flutter.basis.{key}"),
+                    v,
+                    format!(">= {min}"),
+                ));
+            }
+        }
+        Ok(())
     }
 }
