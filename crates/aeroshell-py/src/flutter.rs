@@ -96,25 +96,19 @@ pub(crate) fn result_json(model: &Model, r: &FlutterResult) -> Result<Value, Err
     let d = lam.reference_rigidity();
     let rho_h = lam.plies()[0].material.rho * h;
     if let Value::Object(o) = &mut v {
-        o.insert(
-            "lambda_cr".into(),
-            json!(r.beta_cr.map(|b| b * a.powi(3) / d)),
-        );
-        o.insert(
-            "beta_star_cr".into(),
-            json!(r.beta_cr.map(|b| b * a.powi(3) / e2h3)),
-        );
+        for (at, beta) in [("cr", r.beta_cr), ("g", r.beta_g)] {
+            o.insert(
+                format!("lambda_{at}"),
+                json!(beta.map(|b| b * a.powi(3) / d)),
+            );
+            o.insert(
+                format!("beta_star_{at}"),
+                json!(beta.map(|b| b * a.powi(3) / e2h3)),
+            );
+        }
         o.insert(
             "omega_star_cr".into(),
             json!(r.omega_cr.map(|w| w * a * a * (rho_h / e2h3).sqrt())),
-        );
-        o.insert(
-            "lambda_g".into(),
-            json!(r.beta_g.map(|b| b * a.powi(3) / d)),
-        );
-        o.insert(
-            "beta_star_g".into(),
-            json!(r.beta_g.map(|b| b * a.powi(3) / e2h3)),
         );
         o.insert("reference_length".into(), json!(a));
         o.insert("reference_rigidity".into(), json!(d));
