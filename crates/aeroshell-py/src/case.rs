@@ -50,27 +50,32 @@ pub(crate) fn run_json(
     serde_json::to_string(&out).map_err(|e| Error::Internal(e.to_string()))
 }
 
-/// The flutter request a case's `[aero]` and `[modes]` describe.
-pub(crate) fn request_of(case: &Case) -> Request {
-    let a = &case.aero;
-    Request {
-        flow_angle_deg: a.flow_angle_deg,
-        mach: a.mach,
-        curvature_correction: a.curvature_correction,
-        mu: if a.damping { a.mu } else { None },
-        velocity: if a.damping && a.mu.is_none() {
-            a.velocity
-        } else {
-            None
-        },
-        damping_ratio: case.modes.damping_ratio,
-        modes: case.modes.count.map(|c| c as usize),
-        beta_max: a.beta_max,
-        full_order_check: false,
-        extend_past_boundary: aeroshell::flutter::FlutterOptions::default().extend_past_boundary,
-        structural_damping_g: case.flutter.structural_damping_g,
+/// The flutter request of a case: its flow and search options as the case runner maps
+/// them (`aeroshell_sweep::model::build`, the one case → core mapping), as the keyword
+/// arguments of `Model.flutter`.
+pub(crate) fn request_of(case: &Case) -> Result<Request, Error> {
+    use aeroshell::flutter::AeroDamping;
+    let core = aeroshell_sweep::model::build(case)?;
+    let (flow, f) = (core.flow, core.flutter);
+    let (mu, velocity, damping_mach) = match flow.damping {
+        Some(AeroDamping::Mu(mu)) => (Some(mu), None, None),
+        Some(AeroDamping::MachVelocity { mach, velocity }) => (None, Some(velocity), Some(mach)),
+        None => (None, None, None),
+    };
+    Ok(Request {
+        flow_angle_deg: flow.flow_angle_deg,
+        mach: flow.curvature_mach.or(damping_mach).or(case.aero.mach),
+        curvature_correction: flow.curvature_mach.is_some(),
+        mu,
+        velocity,
+        damping_ratio: flow.damping_ratio,
+        modes: f.modes,
+        beta_max: f.beta_max,
+        full_order_check: f.full_order_check,
+        extend_past_boundary: f.extend_past_boundary,
+        structural_damping_g: f.structural_damping_g,
         converge: case.mesh.converges(),
-    }
+    })
 }
 
 impl PyCase {
@@ -153,10 +158,10 @@ impl PyCase {
         Ok(PyModel(run(py, || model_of(&self.case))?))
     }
 
-    /// Keyword arguments of `Model.flutter` from `[aero]` and `[modes]`.
-    fn flutter_kwargs(&self) -> Vec<(&'static str, Option<f64>)> {
-        let r = request_of(&self.case);
-        vec![
+    /// Keyword arguments of `Model.flutter` from `[aero]`, `[modes]` and `[flutter]`.
+    fn flutter_kwargs(&self) -> PyResultA<Vec<(&'static str, Option<f64>)>> {
+        let r = request_of(&self.case)?;
+        Ok(vec![
             ("flow_angle_deg", Some(r.flow_angle_deg)),
             ("mach", r.mach),
             (
@@ -169,7 +174,7 @@ impl PyCase {
             ("modes", r.modes.map(|m| m as f64)),
             ("beta_max", r.beta_max),
             ("structural_damping_g", r.structural_damping_g),
-        ]
+        ])
     }
 
     fn __getnewargs__(&self) -> (&str,) {
