@@ -44,7 +44,7 @@ pub(crate) fn run_json(
     let mut case = case.clone();
     if let Some(g) = structural_damping_g {
         case.flutter.structural_damping_g = Some(g);
-        case.validate()?;
+        case.flutter.validate()?;
     }
     let out = aeroshell_sweep::run_case(&case, &aeroshell_sweep::RunOptions { threads, progress })?;
     serde_json::to_string(&out).map_err(|e| Error::Internal(e.to_string()))

@@ -202,19 +202,12 @@ impl PointRecord {
         out.lambda_g = r.beta_g.map(|b| s.lambda(b));
         out.omega_g_rad_s = r.omega_g;
         out.undamped_beta_cr = r.undamped_beta_cr;
-        out.humps = Some(
-            r.humps
-                .iter()
-                .map(|c| CoalescenceRecord::new(c, s))
-                .collect(),
-        );
+        let records = |cs: &[aeroshell::flutter::Coalescence]| {
+            Some(cs.iter().map(|c| CoalescenceRecord::new(c, s)).collect())
+        };
+        out.humps = records(&r.humps);
         out.warnings = r.warnings.clone();
-        out.coalescences = Some(
-            r.coalescences
-                .iter()
-                .map(|c| CoalescenceRecord::new(c, s))
-                .collect(),
-        );
+        out.coalescences = records(&r.coalescences);
         out.divergence = r.divergence.as_ref().map(|d| DivergenceRecord::new(d, s));
         out.damped = r.damped.as_ref().map(|d| DampedRecord::new(d, s));
         out.modes_used = Some(r.info.modes_used);

@@ -383,9 +383,10 @@ impl MeshCheck {
             })
             .collect();
         let studied: Vec<Option<StudyPoint>> = new.iter().map(study_point).collect();
-        let taken = self.0.update(&studied);
-        for ((&k, o), t) in todo.iter().zip(new).zip(taken) {
-            if t {
+        self.0.update(&studied);
+        // A point that failed on the finer mesh keeps its last result.
+        for ((&k, o), p) in todo.iter().zip(new).zip(&studied) {
+            if p.is_some() {
                 outcomes[k] = o;
             }
         }

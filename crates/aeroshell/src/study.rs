@@ -212,17 +212,13 @@ impl MeshStudy {
 
     /// The results of the points of [`MeshStudy::todo`] (in that order) on the last
     /// [`MeshStudy::next_mesh`]; a point that failed there (`None`) keeps its last result
-    /// and stops, unsettled. Returns, for each point solved, whether its new result
-    /// replaces the reported one (every solved point's does).
-    pub fn update(&mut self, results: &[Option<StudyPoint>]) -> Vec<bool> {
+    /// and stops, unsettled; a solved point's new result is the one to report.
+    pub fn update(&mut self, results: &[Option<StudyPoint>]) {
         let mut next = Vec::new();
-        let mut taken = Vec::with_capacity(results.len());
         for (&k, r) in self.todo.clone().iter().zip(results) {
             let Some(r) = r else {
-                taken.push(false);
                 continue;
             };
-            taken.push(true);
             self.history[k].push(step(self.mesh, Some(r)));
             // A finer generator mesh can bring in aliased modes: ny follows from then on.
             self.impure[k] |= aliased(&Some(*r), &self.opts);
@@ -247,7 +243,6 @@ impl MeshStudy {
             }
         }
         self.todo = next;
-        taken
     }
 
     /// The verdict on point `k` (none: not studied).
@@ -327,9 +322,8 @@ impl Model {
                 s.update(&[None]);
                 break;
             };
-            if s.update(&[Some(StudyPoint::of(&r))])[0] {
-                best = r;
-            }
+            s.update(&[Some(StudyPoint::of(&r))]);
+            best = r;
         }
         Ok((best, s.verdict(0)))
     }

@@ -812,16 +812,15 @@ fn small_modal_damping_destabilises_below_the_coalescence() {
     }
 }
 
-/// The session note "uniform modal damping ζ = 0.02 gives a damped boundary 15 % below the
-/// undamped one on the SS plate" is the Ziegler–Bolotin effect of the two-mode test above,
-/// on the real basis. Simply supported isotropic square plate (8 × 8, 40 modes): the
+/// Uniform modal damping ζ = 0.02 puts the SS plate's damped boundary 15 % below the
+/// undamped one: the Ziegler–Bolotin effect of the two-mode test above, on the real basis. Simply supported isotropic square plate (8 × 8, 40 modes): the
 /// ζ → 0 limit of the damped boundary from the first-order criterion of
 /// `reference::damping::vanishing_damping_limit` (left/right eigenvectors of Ω² + βK̄a,
 /// D = diag(2ω); no companion form, no QR roots) on the same reduced system, against
 /// `damped_boundary` through `flutter_with_modes` at ζ = 1e-3 (within 2e-5: refinement 1e-6,
 /// the O(ζ²) distance and the growth threshold; measured 3.4e-6) and ζ = 0.02 (within 2e-3:
 /// the O(ζ²) distance, measured 9.2e-4). The limit is 15 % (14–16 %) below the undamped β_cr,
-/// so the note's 15 % is this effect and not an error. Reduced to the two coalescing modes,
+/// so the 15 % is this effect and not an error. Reduced to the two coalescing modes,
 /// (1,1) and (2,1) with ω2/ω1 = 5/2, the closed form gives 2√(ω1ω2)/(ω1 + ω2) = 0.904:
 /// 9.6 % below that two-mode coalescence (β = 351 on this mesh; measured 0.9035 with
 /// `damped_boundary`); the other streamwise modes (3,1), (4,1), … move the coalescence to

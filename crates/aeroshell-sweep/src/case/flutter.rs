@@ -1,7 +1,6 @@
 //! `[flutter]`: the flutter criterion.
 
 use super::CaseError;
-use super::check::finite;
 use serde::{Deserialize, Serialize};
 
 /// The flutter criterion (formulation.md, "Required damping").
@@ -18,16 +17,10 @@ pub struct FlutterSpec {
 }
 
 impl FlutterSpec {
-    /// `structural_damping_g` finite and >= 0.
+    /// `structural_damping_g` finite and >= 0 (the core's rule).
     pub fn validate(&self) -> Result<(), CaseError> {
-        if let Some(g) = self.structural_damping_g
-            && finite("flutter.structural_damping_g", g)? < 0.0
-        {
-            return Err(super::check::invalid(
-                "flutter.structural_damping_g",
-                g,
-                ">= 0",
-            ));
+        if let Some(g) = self.structural_damping_g {
+            aeroshell::flutter::check_structural_damping_g(g)?;
         }
         Ok(())
     }

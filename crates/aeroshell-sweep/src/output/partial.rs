@@ -338,15 +338,11 @@ struct LociLine {
 
 impl From<LociLine> for LociRecord {
     fn from(l: LociLine) -> Self {
-        let rows = |m: Vec<Vec<Exact>>| {
-            m.into_iter()
-                .map(|r| list(Some(r)).unwrap_or_default())
-                .collect()
-        };
+        let exact = |v: Vec<Exact>| -> Vec<f64> { v.into_iter().map(|e| e.0).collect() };
         Self {
-            beta: list(Some(l.beta)).unwrap_or_default(),
-            beta_star: list(Some(l.beta_star)).unwrap_or_default(),
-            frequency: rows(l.frequency),
+            beta: exact(l.beta),
+            beta_star: exact(l.beta_star),
+            frequency: l.frequency.into_iter().map(exact).collect(),
             g: l.g
                 .into_iter()
                 .map(|r| r.into_iter().map(opt).collect())

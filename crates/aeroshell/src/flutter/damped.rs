@@ -164,10 +164,15 @@ pub fn damped_boundary(
         ))
     };
     let eq16 = eq16_boundary(omega2, ka, c0, flow, &probes, tol)?;
-    let (beta, omega) = first_where(&probes, tol, unstable)?.unzip();
-    let (beta_g, omega_g) = match g > 0.0 {
-        true => first_where(&probes, tol, needs_g)?.unzip(),
-        false => (beta, omega),
+    let first = first_where(&probes, 0, tol, unstable)?;
+    let (beta, omega) = first.map(|(b, w, _)| (b, w)).unzip();
+    // A root that needs g > 0 grows, so no probe before the first unstable one can.
+    let (beta_g, omega_g) = match (g > 0.0, first) {
+        (true, Some((_, _, k))) => first_where(&probes, k, tol, needs_g)?
+            .map(|(b, w, _)| (b, w))
+            .unzip(),
+        (true, None) => (None, None),
+        (false, _) => (beta, omega),
     };
     Ok(DampedBoundary {
         beta,
@@ -179,30 +184,39 @@ pub fn damped_boundary(
     })
 }
 
-/// The first β of `probes` where `holds(β)` (true, |Im s|), refined by bisection from
-/// the probe before it to `tol`; with |Im s| there.
-fn first_where(
+/// The first β of `probes[start..]` where `holds(β)` (true, a value there), refined by
+/// bisection to `tol` from the probe before it (none holds before `start`); with the
+/// value at the refined β and the index of the probe that first held.
+fn first_where<T: Copy>(
     probes: &[f64],
+    start: usize,
     tol: f64,
-    holds: impl Fn(f64) -> Result<(bool, f64)>,
-) -> Result<Option<(f64, f64)>> {
-    let mut lo = 0.0;
+    holds: impl Fn(f64) -> Result<(bool, T)>,
+) -> Result<Option<(f64, T, usize)>> {
+    let mut lo = match start {
+        0 => 0.0,
+        k => probes[k - 1],
+    };
     let mut hit = None;
-    for &b in probes {
-        if holds(b)?.0 {
-            hit = Some(b);
+    for (k, &b) in probes.iter().enumerate().skip(start) {
+        let (yes, v) = holds(b)?;
+        if yes {
+            hit = Some((b, v, k));
             break;
         }
         lo = b;
     }
-    let Some(mut hi) = hit else {
+    let Some((mut hi, mut at, k)) = hit else {
         return Ok(None);
     };
     while hi - lo > tol * hi {
         let mid = 0.5 * (lo + hi);
-        if holds(mid)?.0 { hi = mid } else { lo = mid }
+        match holds(mid)? {
+            (true, v) => (hi, at) = (mid, v),
+            (false, _) => lo = mid,
+        }
     }
-    Ok(Some((hi, holds(hi)?.1)))
+    Ok(Some((hi, at, k)))
 }
 
 /// Seed eq. 16: first β where some complex ω² has Im² / Re ≥ (μ c)², c = mean
@@ -218,27 +232,16 @@ fn eq16_boundary(
 ) -> Result<Option<f64>> {
     let n = omega2.len();
     let c = (0..n).map(|i| c0[(i, i)]).sum::<f64>() / n as f64;
-    let holds = |b: f64| -> Result<bool> {
+    let holds = |b: f64| -> Result<(bool, ())> {
         let g = flow.damping.map_or(0.0, |d: AeroDamping| d.mu(b)) * c;
         let lam = eigenvalues(omega2, ka, b)?;
         let scale = lam.iter().map(|z| z.norm()).fold(0.0, f64::max);
-        Ok(lam.iter().any(|z| {
+        let yes = lam.iter().any(|z| {
             z.im.abs() > COMPLEX_SHARE * scale && z.re > 0.0 && z.im * z.im / z.re >= g * g
-        }))
+        });
+        Ok((yes, ()))
     };
-    let mut lo = 0.0;
-    for &b in probes {
-        if holds(b)? {
-            let mut hi = b;
-            while hi - lo > tol * hi {
-                let mid = 0.5 * (lo + hi);
-                if holds(mid)? { hi = mid } else { lo = mid }
-            }
-            return Ok(Some(hi));
-        }
-        lo = b;
-    }
-    Ok(None)
+    Ok(first_where(probes, 0, tol, holds)?.map(|(b, _, _)| b))
 }
 
 #[cfg(test)]

@@ -773,20 +773,16 @@ impl March {
         }
         let (a, b) = self.found[k].modes0;
         let lam = match self.pair_block((a, b)) {
-            Some(blk) => {
-                Some(
-                    self.solver
-                        .block_eigenvalues(blk, &self.omega2, self.ka.as_ref(), x)?,
-                )
-            }
-            None => Some(self.solver.eigenvalues(&self.omega2, self.ka.as_ref(), x)?),
+            Some(blk) => self
+                .solver
+                .block_eigenvalues(blk, &self.omega2, self.ka.as_ref(), x)?,
+            None => self.solver.eigenvalues(&self.omega2, self.ka.as_ref(), x)?,
         };
         self.solves += 1;
         // The pair's eigenvalue at the vertex: the complex one nearest to the sample's.
         let target = c64::new(l1.re, l1.im.abs());
         let best = lam
             .into_iter()
-            .flatten()
             .filter(|z| z.im > 0.0)
             .min_by(|p, q| (*p - target).norm().total_cmp(&(*q - target).norm()))
             .map(required_g);

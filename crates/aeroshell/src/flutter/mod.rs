@@ -24,7 +24,9 @@ pub use damped::damped_boundary;
 pub use flow::{AeroDamping, Flow};
 pub use march::{CoalescenceSearch, GCrossing, March, MarchOptions, Stop, coalescences};
 pub use modal::{KeptModes, ModalBasis, Reduced};
-pub use options::{BasisOptions, DEFAULT_STRUCTURAL_DAMPING_G, FlutterOptions};
+pub use options::{
+    BasisOptions, DEFAULT_STRUCTURAL_DAMPING_G, FlutterOptions, check_structural_damping_g,
+};
 pub use required_damping::required_g;
 pub use result::{
     Coalescence, DampedBoundary, Divergence, FlutterInfo, FlutterMode, FlutterResult, Loci,

@@ -125,10 +125,8 @@ impl FlutterOptions {
         if !(f.is_finite() && f > 0.0 && f <= 1.0) {
             return Err(Error::invalid("flutter.trusted_fraction", f, "in (0, 1]"));
         }
-        if let Some(g) = self.structural_damping_g
-            && !(g.is_finite() && g >= 0.0)
-        {
-            return Err(Error::invalid("flutter.structural_damping_g", g, ">= 0"));
+        if let Some(g) = self.structural_damping_g {
+            check_structural_damping_g(g)?;
         }
         let h = self.hump_warning_share;
         if !(h.is_finite() && h > 0.0) {
@@ -137,6 +135,15 @@ impl FlutterOptions {
         self.march.validate()?;
         self.basis.validate()
     }
+}
+
+/// `flutter.structural_damping_g` is finite and ≥ 0 (the case reader checks it here too).
+pub fn check_structural_damping_g(g: f64) -> Result<f64> {
+    let g = crate::error::finite("flutter.structural_damping_g", g)?;
+    if g < 0.0 {
+        return Err(Error::invalid("flutter.structural_damping_g", g, ">= 0"));
+    }
+    Ok(g)
 }
 
 /// `flutter.extend_past_boundary`, when given, is finite and ≥ 1.
