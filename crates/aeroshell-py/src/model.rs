@@ -43,26 +43,14 @@ pub(crate) fn csc<'py>(py: Python<'py>, a: &SparseColMat<usize, f64>) -> Csc<'py
 
 /// Parses a circumferential-model name.
 pub(crate) fn circumferential(name: &str) -> Result<CircumferentialModel, Error> {
-    Ok(match name {
-        "symmetric_strip" => CircumferentialModel::SymmetricStrip,
-        "cyclic_strip" => CircumferentialModel::CyclicStrip,
-        "full" => CircumferentialModel::Full,
-        _ => {
-            return Err(Error::invalid(
-                "shell.circumferential_model",
-                format!("\"{name}\""),
-                "one of symmetric_strip, cyclic_strip, full",
-            ));
-        }
-    })
+    Ok(CircumferentialModel::parse(
+        "shell.circumferential_model",
+        name,
+    )?)
 }
 
 pub(crate) fn circumferential_name(c: CircumferentialModel) -> &'static str {
-    match c {
-        CircumferentialModel::SymmetricStrip => "symmetric_strip",
-        CircumferentialModel::CyclicStrip => "cyclic_strip",
-        CircumferentialModel::Full => "full",
-    }
+    c.name()
 }
 
 /// A structure ready for `modes()` and `flutter()`.

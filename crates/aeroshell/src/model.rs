@@ -1,10 +1,11 @@
 //! `Model`: a meshed, constrained structure with its assembled operators, ready for
 //! `modes()` and `flutter()`.
 
-use crate::aero::{AeroOperators, AeroWBlock, aero_element};
+use crate::aero::piston_blocks as aero_blocks;
+use crate::aero::{AeroOperators, AeroWBlock, element_from_w_blocks};
 use crate::assembly::{DofMap, Pattern, RowShared};
 use crate::eigen::{EigenInfo, EigenOptions, Modes, modes};
-use crate::element::{NODE_DOFS, element_matrices};
+use crate::element::{NODE_DOFS, STANDING_HELD, element_matrices, ring_aero_blocks, ring_matrices};
 use crate::error::{Error, Result, positive};
 use crate::harmonic::HarmonicTable;
 use crate::laminate::Laminate;
@@ -13,6 +14,7 @@ use crate::surface::{
     Cone, Cylinder, CylindricalPanel, DoublyCurvedPanel, Plate, SphericalPanel, Surface,
 };
 use faer::sparse::SparseColMat;
+use nalgebra::SMatrix;
 use std::f64::consts::PI;
 use std::sync::{Arc, OnceLock};
 
@@ -124,17 +126,86 @@ pub enum CircumferentialModel {
     CyclicStrip,
     /// The whole 2π circumference, periodic.
     Full,
+    /// The exact single harmonic n by ring elements along the generator
+    /// ([`crate::element::ring_matrices`]): [`CircumferentialModel::HarmonicStanding`] on
+    /// a mirror-symmetric wall ([`crate::laminate::Abd::is_reflection_symmetric`]; exact
+    /// there in flow along the generator, the only flow it takes),
+    /// [`CircumferentialModel::HarmonicPair`] on any other wall.
+    Harmonic,
+    /// Both families of the ring: u, v, w each a(s) cos nθ + b(s) sin nθ; exact for any
+    /// wall and flow angle. Every natural frequency comes twice (the mode and its
+    /// rotation by π/2n); on an angle-ply wall the two are helical and, in flow, a
+    /// travelling wave complex at every β > 0. Flow at an angle to the generator of a
+    /// mirror-symmetric wall needs it (the circumferential slope couples the families).
+    HarmonicPair,
+    /// One standing family of the ring: u, w ∝ cos nθ and v ∝ sin nθ, the cos–sin
+    /// coupling of A16 … D26 dropped (the seed's standing-wave assumption, without the
+    /// 0, 2n, 3n, … content of its symmetric strip). Exact, and half of
+    /// [`CircumferentialModel::Harmonic`], for a mirror-symmetric wall
+    /// ([`crate::laminate::Abd::is_reflection_symmetric`]) in flow along the generator.
+    HarmonicStanding,
 }
 
 impl CircumferentialModel {
     /// Whether this model can carry flow at `flow_angle_deg` to the generator: the
     /// symmetric strip's modes are symmetric about θ = 0, which flow along the generator
     /// (ψ = 0 or 180°) keeps and flow at an angle does not (its K2 term ∂w/∂θ couples
-    /// the even and odd families); the cyclic strip and the full mesh take any angle.
+    /// the even and odd families); the cyclic strip, the full mesh and the ring pair take
+    /// any angle; `Harmonic` as the family it picks for the wall
+    /// ([`Model::takes_flow_angle`]).
     pub fn takes_flow_angle(self, flow_angle_deg: f64) -> bool {
-        self != Self::SymmetricStrip || flow_angle_deg.to_radians().sin().abs() <= 1e-12
+        !matches!(self, Self::SymmetricStrip | Self::HarmonicStanding)
+            || flow_angle_deg.to_radians().sin().abs() <= 1e-12
+    }
+
+    /// True for the ring models (one element row along the generator, the harmonic exact).
+    pub fn is_ring(self) -> bool {
+        matches!(
+            self,
+            Self::Harmonic | Self::HarmonicStanding | Self::HarmonicPair
+        )
+    }
+
+    /// Every model, in the order the case-file docs list them.
+    pub const ALL: [Self; 6] = [
+        Self::Harmonic,
+        Self::HarmonicStanding,
+        Self::HarmonicPair,
+        Self::SymmetricStrip,
+        Self::CyclicStrip,
+        Self::Full,
+    ];
+
+    /// The model of case-file name `name` (errors name `key`).
+    pub fn parse(key: &str, name: &str) -> Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|m| m.name() == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Self::ALL.iter().map(|m| m.name()).collect();
+                Error::invalid(
+                    key,
+                    format!("\"{name}\""),
+                    format!("one of {}", names.join(", ")),
+                )
+            })
+    }
+
+    /// The case-file name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::SymmetricStrip => "symmetric_strip",
+            Self::CyclicStrip => "cyclic_strip",
+            Self::Full => "full",
+            Self::Harmonic => "harmonic",
+            Self::HarmonicStanding => "harmonic_standing",
+            Self::HarmonicPair => "harmonic_pair",
+        }
     }
 }
+
+/// Ring elements along the generator by default ([`ModelOptions::default_mesh`]).
+pub const RING_DEFAULT_NX: usize = 20;
 
 /// Mesh and discretisation knobs; `None` picks the converged default.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
@@ -180,6 +251,9 @@ impl ModelOptions {
                 CircumferentialModel::SymmetricStrip => (20, 4),
                 CircumferentialModel::CyclicStrip => (20, 8),
                 CircumferentialModel::Full => (20, 48),
+                CircumferentialModel::Harmonic
+                | CircumferentialModel::HarmonicStanding
+                | CircumferentialModel::HarmonicPair => (RING_DEFAULT_NX, 1),
             };
         }
         let (l1, l2, radius) = match *geometry {
@@ -254,6 +328,10 @@ pub struct Model {
     harmonics: OnceLock<Option<HarmonicTable>>,
     /// A quarter-wave symmetric strip (antisymmetry at θ = π/2n).
     quarter: bool,
+    /// n of a ring model (none for a surface mesh).
+    ring_waves: Option<usize>,
+    /// A ring of one standing family.
+    standing: bool,
 }
 
 impl Model {
@@ -279,7 +357,7 @@ impl Model {
                     return Err(Error::invalid(
                         "shell.n",
                         "none",
-                        "given (>= 1) for a cylinder or cone strip",
+                        "given (>= 1) for a cylinder or cone strip or ring",
                     ));
                 }
             };
@@ -316,6 +394,22 @@ impl Model {
                     boundary,
                 ),
                 CircumferentialModel::Full => (Mesh::uniform(nx, ny, l1, 0.0, l2, true)?, boundary),
+                // The generator as one periodic element row around the whole circumference:
+                // the numbering, pattern and scatter of the surface mesh then serve the ring
+                // (its element's two nodes fill the first half of the 48-slot element and
+                // the repeated pair of the second half carries zeros).
+                CircumferentialModel::Harmonic
+                | CircumferentialModel::HarmonicStanding
+                | CircumferentialModel::HarmonicPair => {
+                    if ny != 1 {
+                        return Err(Error::invalid(
+                            "mesh.ny",
+                            ny,
+                            "1 (or absent) for a harmonic ring model: it has no circumferential mesh",
+                        ));
+                    }
+                    (Mesh::uniform(nx, 1, l1, 0.0, l2, true)?, boundary)
+                }
             }
         } else {
             if let Some(n) = options.n {
@@ -327,7 +421,11 @@ impl Model {
             }
             (Mesh::uniform(nx, ny, l1, 0.0, l2, false)?, boundary)
         };
-        if mesh.periodic && ny < 2 {
+        let ring = geometry
+            .is_revolution()
+            .then_some(options.circumferential)
+            .filter(|c| c.is_ring());
+        if mesh.periodic && ny < 2 && ring.is_none() {
             return Err(Error::invalid(
                 "mesh.ny",
                 ny,
@@ -356,7 +454,13 @@ impl Model {
             });
         }
         let quarter = geometry.is_revolution() && bc.y1 == EdgeCondition::Antisymmetry;
-        let dofs = DofMap::new(&mesh, &bc);
+        let standing = match ring {
+            Some(CircumferentialModel::HarmonicStanding) => true,
+            Some(CircumferentialModel::Harmonic) => laminate.abd().is_reflection_symmetric(),
+            _ => false,
+        };
+        let held: &[usize] = if standing { &STANDING_HELD } else { &[] };
+        let dofs = DofMap::holding(&mesh, &bc, held);
         if dofs.is_empty() {
             return Err(Error::invalid(
                 "boundary",
@@ -367,8 +471,12 @@ impl Model {
         let pattern = Pattern::new(&mesh, &dofs);
         let c = laminate.abd().matrix();
         let i0 = laminate.areal_density();
+        let waves = ring.and(options.n);
         let rows = RowShared::new(surface.as_ref(), &mesh, |rect| {
-            let em = element_matrices(surface.as_ref(), rect, &c, i0, order);
+            let em = match waves {
+                Some(n) => ring_matrices(surface.as_ref(), rect, n, &c, i0, order),
+                None => element_matrices(surface.as_ref(), rect, &c, i0, order),
+            };
             [em.k.as_slice().to_vec(), em.m.as_slice().to_vec()]
         });
         let [k, m] = pattern.assemble_many(mesh.element_count(), |e| rows.get(e));
@@ -388,6 +496,8 @@ impl Model {
             aero_w: OnceLock::new(),
             harmonics: OnceLock::new(),
             quarter,
+            ring_waves: waves,
+            standing,
         })
     }
 
@@ -446,7 +556,7 @@ impl Model {
     pub fn aero_operators(&self) -> &AeroOperators {
         self.aero.get_or_init(|| {
             let rows = RowShared::new(self.surface.as_ref(), &self.mesh, |rect| {
-                aero_element(self.surface.as_ref(), rect, self.order)
+                element_from_w_blocks(self.aero_blocks(rect))
             });
             let [k1, k2, kc, c0] = self
                 .pattern
@@ -463,9 +573,52 @@ impl Model {
                 self.surface.as_ref(),
                 &self.mesh,
                 &self.dofs,
-                self.order,
+                |rect| self.aero_blocks(rect),
             ))
         })
+    }
+
+    /// The w–w blocks of the aerodynamic operators of the element on `rect`.
+    fn aero_blocks(&self, rect: &crate::element::Rect) -> [SMatrix<f64, 16, 16>; 4] {
+        match self.ring_waves {
+            Some(n) => ring_aero_blocks(self.surface.as_ref(), rect, n, self.order),
+            None => aero_blocks(self.surface.as_ref(), rect, self.order),
+        }
+    }
+
+    /// Whether this model carries flow at `flow_angle_deg` to the generator: a symmetric
+    /// strip and a one-family ring only along it ([`CircumferentialModel::takes_flow_angle`]).
+    pub fn takes_flow_angle(&self, flow_angle_deg: f64) -> bool {
+        !self.geometry.is_revolution()
+            || (self
+                .options
+                .circumferential
+                .takes_flow_angle(flow_angle_deg)
+                && (!self.standing || flow_angle_deg.to_radians().sin().abs() <= 1e-12))
+    }
+
+    /// True for a ring of one standing family (u, w ∝ cos nθ, v ∝ sin nθ).
+    pub fn is_standing_ring(&self) -> bool {
+        self.standing
+    }
+
+    /// n of a ring model ([`CircumferentialModel::is_ring`]); none on a surface mesh.
+    pub fn ring_waves(&self) -> Option<usize> {
+        self.ring_waves
+    }
+
+    /// Nodal (u, v, w) of a DOF vector at every distinct mesh node (constrained = 0) on
+    /// the parallel θ: on a ring, a(s) cos nθ + b(s) sin nθ of each field; on a surface
+    /// mesh the nodal values (θ ignored).
+    pub fn displacements_at(&self, q: &[f64], theta: f64) -> Vec<[f64; 3]> {
+        let Some(n) = self.ring_waves else {
+            return self.nodal_displacements(q);
+        };
+        let (s, c) = (n as f64 * theta).sin_cos();
+        let at = |p: usize, slot: usize| self.dofs.global(p, slot).map_or(0.0, |g| q[g]);
+        (0..self.mesh.node_count())
+            .map(|p| std::array::from_fn(|f| c * at(p, 4 * f) + s * at(p, 4 * f + 2)))
+            .collect()
     }
 
     /// On an n-wave strip (symmetric or cyclic) of a shell of revolution, n and the
@@ -612,6 +765,7 @@ pub fn available_memory() -> Option<u64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::aero::aero_element;
     use crate::laminate::Material;
 
     /// Max |a − b| over the shared pattern, relative to max |a|.

@@ -67,11 +67,7 @@ impl ModesSpec {
 
 /// The case-file name of a circumferential model (its serialized name).
 pub fn circumferential_name(m: CircumferentialModel) -> &'static str {
-    match m {
-        CircumferentialModel::SymmetricStrip => "symmetric_strip",
-        CircumferentialModel::CyclicStrip => "cyclic_strip",
-        CircumferentialModel::Full => "full",
-    }
+    m.name()
 }
 
 /// Shells of revolution only.

@@ -3,5 +3,8 @@
 mod piston;
 mod w_block;
 
-pub use piston::{AeroOperators, aero_element, flow_coefficients, flow_stiffness};
+pub(crate) use piston::aero_blocks as piston_blocks;
+pub use piston::{
+    AeroOperators, aero_element, element_from_w_blocks, flow_coefficients, flow_stiffness,
+};
 pub(crate) use w_block::{AeroOperator, AeroWBlock};

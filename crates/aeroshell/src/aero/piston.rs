@@ -26,7 +26,13 @@ pub struct AeroOperators {
 
 /// Element versions of (K1, K2, Kc, C0), each 48 × 48 column-major with entries on w DOFs only.
 pub fn aero_element(surface: &dyn Surface, rect: &Rect, order: usize) -> [Vec<f64>; 4] {
-    aero_blocks(surface, rect, order).map(|b| {
+    element_from_w_blocks(aero_blocks(surface, rect, order))
+}
+
+/// The 48 × 48 column-major element operators of four w–w blocks (entry (i, j) of a
+/// block couples the element's w terms i = 4 node + k and j).
+pub fn element_from_w_blocks(blocks: [SMatrix<f64, 16, 16>; 4]) -> [Vec<f64>; 4] {
+    blocks.map(|b| {
         let mut out = vec![0.0; 48 * 48];
         for i in 0..16 {
             for j in 0..16 {

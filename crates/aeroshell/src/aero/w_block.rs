@@ -9,7 +9,6 @@
 //! product without its zero terms, in the same order: the projections are bit for bit
 //! those of the full-pattern operators.
 
-use super::piston::aero_blocks;
 use crate::assembly::{DofMap, RowShared, spmm_t_into};
 use crate::element::FIELD_W;
 use crate::mesh::Mesh;
@@ -38,10 +37,13 @@ pub(crate) struct AeroWBlock {
 }
 
 impl AeroWBlock {
-    /// Assembles the w–w blocks on `mesh` numbered by `dofs`, Gauss `order` per direction
-    /// (as [`crate::Model::aero_operators`]: the same element matrices summed in the
-    /// same element order).
-    pub(crate) fn new(surface: &dyn Surface, mesh: &Mesh, dofs: &DofMap, order: usize) -> Self {
+    /// Assembles the w–w blocks `blocks` of each element rectangle on `mesh` numbered by
+    /// `dofs` (as [`crate::Model::aero_operators`]: the same element matrices summed in
+    /// the same element order).
+    pub(crate) fn new<F>(surface: &dyn Surface, mesh: &Mesh, dofs: &DofMap, blocks: F) -> Self
+    where
+        F: Fn(&crate::element::Rect) -> [nalgebra::SMatrix<f64, 16, 16>; 4] + Sync,
+    {
         use rayon::prelude::*;
         let n = dofs.len();
         let nn = mesh.node_count();
@@ -79,7 +81,7 @@ impl AeroWBlock {
             col_ptr[g + 1] = row_idx.len();
         }
         let mut values: [Vec<f64>; 4] = std::array::from_fn(|_| vec![0.0; row_idx.len()]);
-        let elements = RowShared::new(surface, mesh, |rect| aero_blocks(surface, rect, order));
+        let elements = RowShared::new(surface, mesh, blocks);
         const CHUNK: usize = 256;
         for start in (0..ne).step_by(CHUNK) {
             let end = (start + CHUNK).min(ne);

@@ -15,8 +15,19 @@ impl DofMap {
     /// Numbers the mesh's DOFs with the edge conditions of `bc` eliminated. For periodic
     /// meshes the α2 edges carry no condition.
     pub fn new(mesh: &Mesh, bc: &Boundary) -> Self {
+        Self::holding(mesh, bc, &[])
+    }
+
+    /// As [`DofMap::new`], also holding the node-local slots `every_node` at every node
+    /// (a one-family ring's other family, [`crate::element::STANDING_HELD`]).
+    pub fn holding(mesh: &Mesh, bc: &Boundary, every_node: &[usize]) -> Self {
         let nn = mesh.node_count();
         let mut fixed = vec![false; nn * NODE_DOFS];
+        for p in 0..nn {
+            for &d in every_node {
+                fixed[p * NODE_DOFS + d] = true;
+            }
+        }
         let (nx, ny) = (mesh.nx(), mesh.ny());
         let mut hold = |i: usize, j: usize, dofs: &[usize]| {
             let n = mesh.node(i, j);

@@ -20,7 +20,7 @@ pub type ShapeJets = [Jet; 16];
 
 /// 1-D Hermite functions of node side `s` (0: ξ = −1, 1: ξ = +1), component `k`
 /// (0 value, 1 slope): (N, dN/dα, d²N/dα²) for element length `h`.
-fn hermite_1d(s: usize, k: usize, xi: f64, h: f64) -> [f64; 3] {
+pub(crate) fn hermite_1d(s: usize, k: usize, xi: f64, h: f64) -> [f64; 3] {
     let xs = if s == 0 { -1.0 } else { 1.0 };
     let j = 2.0 / h; // dξ/dα
     if k == 0 {

@@ -12,7 +12,7 @@ use nalgebra::SMatrix;
 
 /// The six generalised strains (ε1, ε2, γ12, κ1, κ2, 2κ12) of a displacement field given
 /// by the jets of u, v and w at one point.
-fn strains(m: &Metric, u: &Jet, v: &Jet, w: &Jet) -> [f64; 6] {
+pub(crate) fn strains(m: &Metric, u: &Jet, v: &Jet, w: &Jet) -> [f64; 6] {
     let aa = m.a1 * m.a2;
     let e1 = u.d1 / m.a1 + v.f * m.a1_2 / aa + m.k1 * w.f;
     let e2 = v.d2 / m.a2 + u.f * m.a2_1 / aa + m.k2 * w.f;

@@ -7,11 +7,13 @@
 mod hermite;
 mod kinematics;
 mod quadrature;
+mod ring;
 mod shell;
 
 pub use hermite::{Jet, ShapeJets, shape_jets};
 pub use kinematics::strain_matrix;
 pub use quadrature::gauss_legendre;
+pub use ring::{RING_DOFS, STANDING_HELD, ring_aero_blocks, ring_matrices};
 pub use shell::{ElementMatrices, Rect, element_matrices};
 
 /// DOFs per node.

@@ -14,11 +14,20 @@ use std::sync::OnceLock;
 /// it ([`crate::CircumferentialModel::takes_flow_angle`]).
 fn check_flow_on(model: &Model, flow: &Flow) -> Result<()> {
     let psi = flow.flow_angle_deg;
-    if model.geometry().is_revolution() && !model.options().circumferential.takes_flow_angle(psi) {
+    if !model.takes_flow_angle(psi) {
+        let remedy = match model.options().circumferential {
+            crate::model::CircumferentialModel::SymmetricStrip => {
+                "\"harmonic\" (an angle-ply wall) or \"harmonic_pair\""
+            }
+            _ => "\"harmonic_pair\"",
+        };
         return Err(Error::invalid(
             "aero.flow_angle_deg",
             psi,
-            "0 or 180 on a symmetric_strip shell (its modes are symmetric about the generator; use shell.circumferential_model = \"cyclic_strip\" or \"full\" for flow at an angle)",
+            format!(
+                "0 or 180 on a {} shell of this wall (its modes are symmetric about the generator; use shell.circumferential_model = {remedy} for flow at an angle)",
+                model.options().circumferential.name()
+            ),
         ));
     }
     Ok(())
@@ -27,8 +36,12 @@ fn check_flow_on(model: &Model, flow: &Flow) -> Result<()> {
 /// A shell of revolution modelled by a symmetric or cyclic strip (its basis keeps only
 /// the n-wave share of the natural modes).
 fn is_strip(model: &Model) -> bool {
+    use crate::model::CircumferentialModel::{CyclicStrip, SymmetricStrip};
     model.geometry().is_revolution()
-        && model.options().circumferential != crate::model::CircumferentialModel::Full
+        && matches!(
+            model.options().circumferential,
+            SymmetricStrip | CyclicStrip
+        )
 }
 
 /// `opts` as the mode-count loop uses them on `model`: a strip stops at `max_modes`
