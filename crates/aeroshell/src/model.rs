@@ -120,7 +120,6 @@ pub enum CircumferentialModel {
     /// and an even `ny` the model is the quarter wave 0 ≤ θ ≤ π/2n with antisymmetry at
     /// π/2n and ny/2 elements: exactly the half-wave strip's n, 3n, 5n, … modes, without
     /// its 0, 2n, 4n, … families, on ≈ 60 % of its DOFs ([`Model::is_quarter_strip`]).
-    #[default]
     SymmetricStrip,
     /// Strip one full wave 2π/n wide with periodic conditions: exact for any laminate.
     CyclicStrip,
@@ -130,7 +129,8 @@ pub enum CircumferentialModel {
     /// ([`crate::element::ring_matrices`]): [`CircumferentialModel::HarmonicStanding`] on
     /// a mirror-symmetric wall ([`crate::laminate::Abd::is_reflection_symmetric`]; exact
     /// there in flow along the generator, the only flow it takes),
-    /// [`CircumferentialModel::HarmonicPair`] on any other wall.
+    /// [`CircumferentialModel::HarmonicPair`] on any other wall. The default.
+    #[default]
     Harmonic,
     /// Both families of the ring: u, v, w each a(s) cos nθ + b(s) sin nθ; exact for any
     /// wall and flow angle. Every natural frequency comes twice (the mode and its
@@ -401,14 +401,16 @@ impl Model {
                 CircumferentialModel::Harmonic
                 | CircumferentialModel::HarmonicStanding
                 | CircumferentialModel::HarmonicPair => {
-                    if ny != 1 {
+                    // (Mesh::uniform names nx or ny < 1 first.)
+                    let mesh = Mesh::uniform(nx, ny, l1, 0.0, l2, true)?;
+                    if ny > 1 {
                         return Err(Error::invalid(
                             "mesh.ny",
                             ny,
                             "1 (or absent) for a harmonic ring model: it has no circumferential mesh",
                         ));
                     }
-                    (Mesh::uniform(nx, 1, l1, 0.0, l2, true)?, boundary)
+                    (mesh, boundary)
                 }
             }
         } else {

@@ -86,6 +86,7 @@ fn strip(n: Option<usize>) -> ModelOptions {
         nx: Some(4),
         ny: Some(2),
         n,
+        circumferential: CircumferentialModel::SymmetricStrip,
         ..Default::default()
     }
 }
@@ -848,7 +849,7 @@ fn flow_at_an_angle_on_a_symmetric_strip_is_refused() {
         "30",
         "0 or 180 on a symmetric_strip shell",
     );
-    assert!(m.contains("cyclic_strip"), "{m}");
+    assert!(m.contains("harmonic_pair"), "{m}");
     assert!(sym.flutter(&flow(0.0), &opts).is_ok());
     assert!(sym.flutter(&flow(180.0), &opts).is_ok());
     let cyc = model(

@@ -46,10 +46,11 @@ fn seed_cone() -> (Geometry, Laminate, Wall, ShellGeom) {
     )
 }
 
-/// A simply supported shell strip with the default (converged) mesh.
+/// A simply supported symmetric shell strip with the default (converged) mesh.
 fn model(g: Geometry, lam: Laminate, n: usize) -> Model {
     let opts = ModelOptions {
         n: Some(n),
+        circumferential: CircumferentialModel::SymmetricStrip,
         ..Default::default()
     };
     Model::new(g, lam, Boundary::all(EdgeCondition::SimplySupported), opts).unwrap()
@@ -104,7 +105,10 @@ fn cylinder_minimum_over_n_is_16() {
         g,
         &lam,
         bc,
-        ModelOptions::default(),
+        ModelOptions {
+            circumferential: CircumferentialModel::SymmetricStrip,
+            ..Default::default()
+        },
         &ns,
         &Flow::default(),
         &FlutterOptions::default(),
@@ -587,6 +591,7 @@ fn cone_strip(
             n: Some(n),
             nx,
             ny,
+            circumferential: CircumferentialModel::SymmetricStrip,
             ..Default::default()
         },
     )

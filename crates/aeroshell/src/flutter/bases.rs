@@ -44,6 +44,18 @@ fn is_strip(model: &Model) -> bool {
         )
 }
 
+/// How the mode-count loop verifies an agreement on `model`: on twice the count on plates,
+/// panels and the full shell mesh; not on a strip or a ring, whose bases hold the n-wave
+/// modes of one harmonic only (the shell survey found no agreement among those that a
+/// larger count moved, and on a strip the check would cost a basis 4–7× the kept modes).
+fn verify_on(model: &Model, more: bool) -> count::Verify {
+    let one_harmonic = is_strip(model) || model.ring_waves().is_some();
+    match one_harmonic {
+        true => count::Verify::No,
+        false => count::Verify::Doubled { more },
+    }
+}
+
 /// `opts` as the mode-count loop uses them on `model`: a strip stops at `max_modes`
 /// (its extension is switched off), so that the basis ladder and every loop over a
 /// given basis agree.
@@ -330,12 +342,7 @@ impl<'m> FlutterBases<'m> {
                 }
             };
             let red = b.modal.reduced(flow);
-            let verify = match is_strip(self.model) {
-                true => count::Verify::No,
-                false => count::Verify::Doubled {
-                    more: self.has_next(k, b),
-                },
-            };
+            let verify = verify_on(self.model, self.has_next(k, b));
             let g = opts.damping_g(flow);
             let lp = count::count_loop(&red, &opts, &prior, pending.take(), verify, g)?;
             // Only the basis the loop settles on marches on to the final stop; with no
@@ -381,10 +388,7 @@ impl Model {
         check_flow_on(self, flow)?;
         opts.validate()?;
         let reduced = ModalBasis::new(self, modes)?.reduced(flow);
-        let verify = match is_strip(self) {
-            true => count::Verify::No,
-            false => count::Verify::Doubled { more: false },
-        };
+        let verify = verify_on(self, false);
         count::solve(
             self,
             &reduced,

@@ -3,7 +3,7 @@
 //! flutter mode, optional full-order check).
 
 use super::damped::damped_boundary;
-use super::march::{CoalescenceSearch, GCrossing, March, Stop};
+use super::march::{CoalescenceSearch, GCrossing, March, Stop, is_degenerate};
 use super::result::{
     Coalescence, Divergence, FlutterInfo, FlutterMode, FlutterResult, ModeCountStep,
 };
@@ -307,12 +307,6 @@ pub(super) fn solve(
     finish(model, red, einfo, flow, opts, lp, opts.extend_past_boundary)
 }
 
-/// Relative gap of two natural ω² below which a pair is degenerate at β = 0: one that
-/// turns complex at once (the helical pair of an angle-ply shell of revolution) and has
-/// no onset of its own. Such pairs are equal to round-off of the eigen-solver; distinct
-/// modes of a discretised structure lie orders of magnitude further apart.
-const DEGENERATE_GAP: f64 = 1e-6;
-
 /// The flutter mode is the eigenvector at β_onset (1 + this): just inside the interval,
 /// where the pair is complex and distinct (at the onset itself the two eigenvectors
 /// coincide).
@@ -360,10 +354,9 @@ pub(super) fn finish(
     let first = critical.map(|k| found[k].clone());
     let omega2 = &red.modes.omega2[..n];
     // A pair degenerate at β = 0 that turns complex at once has no onset: β_cr = β_g.
-    let from_zero = first.as_ref().is_some_and(|c| {
-        let (a, b) = (omega2[c.modes0.0], omega2[c.modes0.1]);
-        (b - a).abs() <= DEGENERATE_GAP * a.abs().max(b.abs())
-    });
+    let from_zero = first
+        .as_ref()
+        .is_some_and(|c| is_degenerate(omega2[c.modes0.0], omega2[c.modes0.1]));
     let beta_g = crossing.map(|x| x.beta);
     let undamped_beta_cr = match from_zero {
         true => beta_g,

@@ -222,6 +222,17 @@ fn solve_into(
 /// just past its onset (|Im λ| ∝ √(β − β*)) is above it within a refine tolerance.
 pub(super) const COMPLEX_SHARE: f64 = 1e-7;
 
+/// Relative gap of two natural ω² below which a pair is degenerate at β = 0: one that
+/// turns complex at once (the helical pair of an angle-ply shell of revolution) has no
+/// onset of its own. Such pairs are equal to round-off of the eigen-solver; distinct
+/// modes of a discretised structure lie orders of magnitude further apart.
+pub(super) const DEGENERATE_GAP: f64 = 1e-6;
+
+/// Whether natural ω² `a` and `b` are one degenerate value ([`DEGENERATE_GAP`]).
+pub(super) fn is_degenerate(a: f64, b: f64) -> bool {
+    (b - a).abs() <= DEGENERATE_GAP * a.abs().max(b.abs())
+}
+
 /// Two ω² closer than this share of the largest |λ| are one (degenerate) value: their
 /// gap is round-off and cannot be extrapolated.
 const ROUND_OFF_GAP: f64 = 1e-10;
@@ -605,6 +616,11 @@ impl March {
                 }
                 step *= 0.5;
             };
+            let events = if self.beta == 0.0 {
+                self.open_from_zero(events)
+            } else {
+                events
+            };
             // Refine every event of the step; the earliest one ends it (none: a plain step).
             let mut first: Option<Refined> = None;
             for ev in events {
@@ -657,6 +673,30 @@ impl March {
             limit = stop.limit(self.crossing.as_ref(), s.beta_max);
         }
         Ok(())
+    }
+
+    /// Opens at β = 0⁺ the intervals of the onsets of the first step whose pair is
+    /// degenerate at β = 0 ([`DEGENERATE_GAP`]; the helical pair of an angle-ply shell of
+    /// revolution): such a pair turns complex at once, with no onset to bracket (the
+    /// bracket would close on 0 only as far as round-off lets it tell complex from real).
+    /// Returns the other events. With g = 0 the boundary would be 0⁺ itself: such pairs
+    /// are then bracketed like the others.
+    fn open_from_zero(&mut self, events: Vec<Event>) -> Vec<Event> {
+        if self.search.g <= 0.0 {
+            return events;
+        }
+        let (degenerate, rest): (Vec<Event>, Vec<Event>) = events.into_iter().partition(|e| {
+            let (a, b) = (self.omega2[e.pair.0], self.omega2[e.pair.1]);
+            e.onset && is_degenerate(a, b)
+        });
+        for e in degenerate {
+            let lam0 = c64::new(self.omega2[e.pair.0], 0.0);
+            self.found
+                .push(Coalescence::opened(e.pair, 0.0, lam0.re.max(0.0).sqrt()));
+            self.trace.push(vec![(0.0, 0.0, lam0)]);
+            self.open.push(self.found.len() - 1);
+        }
+        rest
     }
 
     /// The longest step over which no open interval's required damping can pass the
