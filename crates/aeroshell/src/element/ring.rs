@@ -86,8 +86,9 @@ pub fn ring_matrices(
     order: usize,
 ) -> ElementMatrices {
     let h = rect.a1_1 - rect.a1_0;
-    let mut k = Box::new(SMatrix::<f64, ELEMENT_DOFS, ELEMENT_DOFS>::zeros());
-    let mut m = Box::new(SMatrix::<f64, ELEMENT_DOFS, ELEMENT_DOFS>::zeros());
+    // The ring's DOFs are the first RING_DOFS of the 48 (its two nodes).
+    let mut k24 = SMatrix::<f64, RING_DOFS, RING_DOFS>::zeros();
+    let mut m8 = SMatrix::<f64, 8, 8>::zeros();
     let z = Jet::default();
     for &(xi, wx) in &gauss_legendre(order) {
         let s = rect.a1_0 + 0.5 * (xi + 1.0) * h;
@@ -95,7 +96,7 @@ pub fn ring_matrices(
         let w = PI * wx * 0.5 * h * met.a1 * met.a2;
         for station in [false, true] {
             let jets = ring_jets(xi, h, n, station);
-            let mut b = SMatrix::<f64, 6, ELEMENT_DOFS>::zeros();
+            let mut b = SMatrix::<f64, 6, RING_DOFS>::zeros();
             for (i, j) in jets.iter().enumerate() {
                 for (field, col) in [
                     (FIELD_U, strains(&met, j, &z, &z)),
@@ -105,15 +106,19 @@ pub fn ring_matrices(
                     b.set_column(ring_dof(i, field), &SMatrix::<f64, 6, 1>::from(col));
                 }
             }
-            k.gemm_tr(w, &b, &(c * b), 1.0);
+            k24.gemm_tr(w, &b, &(c * b), 1.0);
             let nv = SMatrix::<f64, 8, 1>::from_fn(|i, _| jets[i].f);
-            let mm = nv * nv.transpose() * (w * i0);
-            for field in [FIELD_U, FIELD_V, FIELD_W] {
-                for i in 0..8 {
-                    for j in 0..8 {
-                        m[(ring_dof(i, field), ring_dof(j, field))] += mm[(i, j)];
-                    }
-                }
+            m8.ger(w * i0, &nv, &nv, 1.0);
+        }
+    }
+    let mut k = Box::new(SMatrix::<f64, ELEMENT_DOFS, ELEMENT_DOFS>::zeros());
+    let mut m = Box::new(SMatrix::<f64, ELEMENT_DOFS, ELEMENT_DOFS>::zeros());
+    k.fixed_view_mut::<RING_DOFS, RING_DOFS>(0, 0)
+        .copy_from(&k24);
+    for field in [FIELD_U, FIELD_V, FIELD_W] {
+        for i in 0..8 {
+            for j in 0..8 {
+                m[(ring_dof(i, field), ring_dof(j, field))] = m8[(i, j)];
             }
         }
     }
