@@ -188,18 +188,67 @@ impl Case {
         self.modes.validate()?;
         self.shell.validate(kind)?;
         self.flutter.validate()?;
-        // formulation.md: the symmetric strip is right only with flow along the generator.
-        let psi = self.aero.flow_angle_deg;
-        if kind.is_revolution() && !self.shell.model().takes_flow_angle(psi) {
-            return Err(check::invalid(
-                "aero.flow_angle_deg",
-                psi,
-                "0 or 180 with shell.circumferential_model = \"symmetric_strip\" (its modes are symmetric about the generator; use \"cyclic_strip\" or \"full\" for flow at an angle)",
-            ));
+        if kind.is_revolution() {
+            let model = self.circumferential_model();
+            // A ring is one element row along the generator, the harmonic exact around it.
+            if model.is_ring()
+                && let Some(ny) = self.mesh.ny.filter(|&ny| ny != 1)
+            {
+                return Err(check::invalid(
+                    "mesh.ny",
+                    ny,
+                    format!(
+                        "1 (or absent) for shell.circumferential_model = {} (a ring has no circumferential mesh)",
+                        check::quoted(model.name())
+                    ),
+                ));
+            }
+            // formulation.md: the symmetric strip and the one standing family are right only
+            // with flow along the generator.
+            let psi = self.aero.flow_angle_deg;
+            if !model.takes_flow_angle(psi) {
+                return Err(check::invalid(
+                    "aero.flow_angle_deg",
+                    psi,
+                    format!(
+                        "0 or 180 with shell.circumferential_model = {} (its modes are symmetric about the generator; use \"harmonic\" or \"harmonic_pair\" for flow at an angle)",
+                        check::quoted(model.name())
+                    ),
+                ));
+            }
         }
         self.expected
             .as_ref()
             .map_or(Ok(()), ExpectedSpec::validate)
+    }
+
+    /// The circumferential model this analysis is solved with (`sweep` ignored): the
+    /// given one ([`ShellSpec::model`]), except that `harmonic` on a mirror-symmetric wall
+    /// ([`aeroshell::laminate::Abd::is_reflection_symmetric`], where it is one standing
+    /// family) in flow at an angle to the generator is `harmonic_pair`, the exact model
+    /// that carries that flow. [`plan()`] also writes `harmonic_pair` into every such
+    /// point of a sweep whose flow angles are not all along the generator.
+    pub fn circumferential_model(&self) -> CircumferentialModel {
+        self.resolved_model(!along_generator(self.aero.flow_angle_deg))
+    }
+
+    /// [`Case::circumferential_model`] when some analysis of the case (`off_axis`) has
+    /// flow at an angle to the generator.
+    pub(crate) fn resolved_model(&self, off_axis: bool) -> CircumferentialModel {
+        let model = self.shell.model();
+        let mirror = || {
+            self.laminate()
+                .is_ok_and(|l| l.abd().is_reflection_symmetric())
+        };
+        if model == CircumferentialModel::Harmonic
+            && off_axis
+            && self.geometry.kind.is_revolution()
+            && mirror()
+        {
+            CircumferentialModel::HarmonicPair
+        } else {
+            model
+        }
     }
 
     /// The core laminate.
@@ -213,6 +262,12 @@ impl Case {
             message: e.to_string(),
         })
     }
+}
+
+/// Flow along the generator (ψ = 0 or 180°), the only flow a standing family carries
+/// ([`CircumferentialModel::takes_flow_angle`]).
+pub(crate) fn along_generator(flow_angle_deg: f64) -> bool {
+    CircumferentialModel::HarmonicStanding.takes_flow_angle(flow_angle_deg)
 }
 
 #[cfg(test)]

@@ -106,13 +106,14 @@ pub fn boundary(case: &Case) -> Result<Boundary, CaseError> {
     })
 }
 
-/// Mesh, n and circumferential model; `None` keeps the core default.
+/// Mesh, n and the circumferential model the analysis uses
+/// ([`Case::circumferential_model`]); `None` keeps the core default.
 pub fn model_options(case: &Case) -> ModelOptions {
     ModelOptions {
         nx: case.mesh.nx.map(|v| v as usize),
         ny: case.mesh.ny.map(|v| v as usize),
         n: case.shell.n.map(|v| v as usize),
-        circumferential: case.shell.model(),
+        circumferential: case.circumferential_model(),
         quadrature: None,
         memory_limit: None,
     }

@@ -27,7 +27,9 @@ pub struct PointRecord {
     /// `"ok"`, or why the point has no results.
     pub status: String,
     /// Natural circular frequencies of the flutter basis, ascending; mode K of
-    /// `coalescing_modes` and of `frequency_K` is entry K (1-based). Zero-frequency in-plane
+    /// `coalescing_modes` and of `frequency_K` is entry K (1-based). On a ring of both
+    /// families (`harmonic_pair`, and `harmonic` on a wall with bending–twisting
+    /// coupling) each frequency comes twice: a mode and its rotation by π/2n. Zero-frequency in-plane
     /// modes and other harmonics of a strip are not in the basis (`dropped_modes`,
     /// `other_harmonic_modes`). When flutter failed: the lowest computed natural frequencies.
     pub frequencies_rad_s: Option<Vec<f64>>,
@@ -97,13 +99,16 @@ pub struct PointRecord {
     /// β the search reached: `coalescences` lists every interval opening below it (the
     /// first strong onset; 1.5 × it for the points with coalescence diagrams).
     pub beta_searched: Option<f64>,
-    /// Circumferential model (shells of revolution; null otherwise).
+    /// The circumferential model the point was solved with (shells of revolution; null
+    /// otherwise): `shell.circumferential_model`, or `harmonic_pair` where `harmonic` on a
+    /// mirror-symmetric wall meets flow at an angle in the case
+    /// ([`crate::case::Case::circumferential_model`]).
     pub circumferential_model: Option<String>,
     /// Edge conditions as applied.
     pub boundary: BoundaryNames,
     /// Elements along α1.
     pub mesh_nx: usize,
-    /// Elements along α2.
+    /// Elements along α2 (1 on a ring: the harmonic is exact around it).
     pub mesh_ny: usize,
     /// Zero-frequency in-plane modes left out of the flutter basis (1-based among all
     /// natural modes; e.g. the axial translation of a shell whose ends leave u free).

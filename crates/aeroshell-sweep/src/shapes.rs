@@ -4,6 +4,10 @@
 //! Displacements are surface components (u along α1, v along α2, w along the outward
 //! normal); `*_displacement` arrays are the Cartesian vector u t1 + v t2 + w n with
 //! t1, t2 the unit tangents ∂r/∂αi and n = t1 × t2, for warping in a viewer.
+//!
+//! A ring model ([`Model::ring_waves`]) has one node row along the generator: its fields
+//! are mapped around the whole circumference ([`Model::displacements_at`] at
+//! [`ring_stations`] parallels), a closed surface.
 
 use aeroshell::Model;
 use aeroshell::eigen::Modes;
@@ -111,10 +115,84 @@ impl Nodes {
     }
 }
 
+/// Parallels at which a ring of `n` waves is written: 8 per wave, at least 48.
+pub fn ring_stations(n: usize) -> usize {
+    (8 * n).max(48)
+}
+
+/// The written surface of a ring of `n` waves: generator node i at parallel k is point
+/// `k * (nx + 1) + i`, θ_k = 2πk / [`ring_stations`]; quads close the circumference.
+struct Ring {
+    /// θ of each parallel.
+    theta: Vec<f64>,
+    /// α1 of each generator node.
+    s: Vec<f64>,
+}
+
+impl Ring {
+    fn of(model: &Model, n: usize) -> Self {
+        let m = ring_stations(n);
+        Self {
+            theta: (0..m)
+                .map(|k| 2.0 * std::f64::consts::PI * k as f64 / m as f64)
+                .collect(),
+            s: model.mesh().x.clone(),
+        }
+    }
+
+    /// (α1, α2) of every point written.
+    fn coords(&self) -> Vec<(f64, f64)> {
+        self.theta
+            .iter()
+            .flat_map(|&t| self.s.iter().map(move |&s| (s, t)))
+            .collect()
+    }
+
+    /// Quads counter-clockwise in (α1, α2), the last parallel joined to the first.
+    fn quads(&self) -> Vec<[usize; 4]> {
+        let (cols, m) = (self.s.len(), self.theta.len());
+        (0..m)
+            .flat_map(|k| {
+                let next = (k + 1) % m;
+                (0..cols - 1).map(move |i| {
+                    [
+                        k * cols + i,
+                        k * cols + i + 1,
+                        next * cols + i + 1,
+                        next * cols + i,
+                    ]
+                })
+            })
+            .collect()
+    }
+
+    /// (u, v, w) of DOF vector `q` at every point written.
+    fn values(&self, model: &Model, q: &[f64]) -> Vec<[f64; 3]> {
+        // The ring's mesh nodes are its generator nodes, in order (one periodic row).
+        self.theta
+            .iter()
+            .flat_map(|&t| model.displacements_at(q, t))
+            .collect()
+    }
+}
+
+/// Scales `d` to a largest |component| of 1 (a zero field stays zero).
+fn normalised(mut d: Vec<[f64; 3]>) -> Vec<[f64; 3]> {
+    let big = d.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    if big > 0.0 {
+        d.iter_mut().flatten().for_each(|x| *x /= big);
+    }
+    d
+}
+
 impl ShapeField {
     /// The mesh of `model` with the lowest [`SHAPE_MODES`] of `modes` (each scaled to a
-    /// largest |component| of 1) and, when given, the flutter mode's real and imaginary parts.
+    /// largest |component| of 1) and, when given, the flutter mode's real and imaginary
+    /// parts; a ring's around the whole circumference.
     pub fn new(model: &Model, modes: &Modes, flutter: Option<&FlutterMode>) -> Self {
+        if let Some(n) = model.ring_waves() {
+            return Self::ring(model, n, modes, flutter);
+        }
         let mesh = model.mesh();
         let (l1, l2) = model.surface().extent();
         let step = 1e-6 * l1.max(l2);
@@ -149,24 +227,53 @@ impl ShapeField {
             quads,
             arrays: Vec::new(),
         };
+        out.push_modes(modes, flutter, &frames, |q| {
+            nodes.values(model.nodal_displacements(q))
+        });
+        out
+    }
+
+    /// [`ShapeField::new`] of a ring of `n` waves: the generator nodes at
+    /// [`ring_stations`] parallels.
+    fn ring(model: &Model, n: usize, modes: &Modes, flutter: Option<&FlutterMode>) -> Self {
+        let ring = Ring::of(model, n);
+        let (l1, _) = model.surface().extent();
+        let step = 1e-6 * l1.max(2.0 * std::f64::consts::PI);
+        let coords = ring.coords();
+        let frames: Vec<[[f64; 3]; 3]> = coords
+            .iter()
+            .map(|&(a1, a2)| frame(model, a1, a2, step))
+            .collect();
+        let mut out = Self {
+            points: coords
+                .iter()
+                .map(|&(a1, a2)| model.surface().position(a1, a2))
+                .collect(),
+            quads: ring.quads(),
+            arrays: Vec::new(),
+        };
+        out.push_modes(modes, flutter, &frames, |q| ring.values(model, q));
+        out
+    }
+
+    /// The fields of the lowest [`SHAPE_MODES`] natural modes (normalised) and of the
+    /// flutter mode's real and imaginary parts, `at` mapping a DOF vector to the nodal
+    /// (u, v, w) of the points written.
+    fn push_modes(
+        &mut self,
+        modes: &Modes,
+        flutter: Option<&FlutterMode>,
+        frames: &[[[f64; 3]; 3]],
+        at: impl Fn(&[f64]) -> Vec<[f64; 3]>,
+    ) {
         for k in 0..modes.len().min(SHAPE_MODES) {
             let q: Vec<f64> = modes.vectors.col(k).iter().copied().collect();
-            let mut d = nodes.values(model.nodal_displacements(&q));
-            let big = d.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-            if big > 0.0 {
-                d.iter_mut().flatten().for_each(|x| *x /= big);
-            }
-            out.push_fields(&format!("mode_{}", k + 1), &d, &frames);
+            self.push_fields(&format!("mode_{}", k + 1), &normalised(at(&q)), frames);
         }
         if let Some(f) = flutter {
-            let (re, im) = (
-                nodes.values(model.nodal_displacements(&f.re)),
-                nodes.values(model.nodal_displacements(&f.im)),
-            );
-            out.push_fields("flutter_re", &re, &frames);
-            out.push_fields("flutter_im", &im, &frames);
+            self.push_fields("flutter_re", &at(&f.re), frames);
+            self.push_fields("flutter_im", &at(&f.im), frames);
         }
-        out
     }
 
     /// `{prefix}_u`, `_v`, `_w` and `_displacement` arrays of nodal (u, v, w).
@@ -200,6 +307,100 @@ mod tests {
     use aeroshell::laminate::{Laminate, Material};
     use aeroshell::mesh::{Boundary, EdgeCondition};
     use aeroshell::{CircumferentialModel, Geometry, ModelOptions};
+    use std::f64::consts::PI;
+
+    /// A ring model is written around the whole circumference: 8 parallels per wave
+    /// (at least 48) of its generator nodes on the real cylinder, quads closing it with
+    /// outward normals, and each field that of the ring at each parallel (cos nθ for w
+    /// of the standing family; the rotated partner of the pair carries sin nθ).
+    #[test]
+    fn ring_is_written_around_the_whole_circumference() {
+        let steel = Material::isotropic(30.0e6, 0.3, 7.33e-4).unwrap();
+        let (nx, n, r) = (6, 7, 20.0);
+        for (circ, stations) in [
+            (CircumferentialModel::HarmonicStanding, 56),
+            (CircumferentialModel::HarmonicPair, 56),
+        ] {
+            let model = Model::new(
+                Geometry::Cylinder {
+                    length: 40.0,
+                    radius: r,
+                },
+                Laminate::single(steel, 0.04).unwrap(),
+                Boundary::all(EdgeCondition::SimplySupported),
+                ModelOptions {
+                    nx: Some(nx),
+                    n: Some(n),
+                    circumferential: circ,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+            assert_eq!(model.ring_waves(), Some(n));
+            assert_eq!(ring_stations(n), stations);
+            let (modes, _) = model.modes(4, &EigenOptions::default()).unwrap();
+            let f = ShapeField::new(&model, &modes, None);
+            let cols = nx + 1;
+            assert_eq!(f.points.len(), cols * stations);
+            assert_eq!(f.quads.len(), nx * stations);
+            for p in &f.points {
+                assert!((p[1].hypot(p[2]) - r).abs() < 1e-9 * r, "{p:?}");
+            }
+            // Each node is used by 4 quads inside, 2 on the ends: the surface is closed.
+            let mut uses = vec![0; f.points.len()];
+            f.quads.iter().flatten().for_each(|&p| uses[p] += 1);
+            for (p, u) in uses.iter().enumerate() {
+                let end = p % cols == 0 || p % cols == nx;
+                assert_eq!(*u, if end { 2 } else { 4 }, "point {p}");
+            }
+            for q in &f.quads {
+                let [a, b, c, d] = q.map(|i| f.points[i]);
+                let (e1, e2) = (sub(c, a), sub(d, b));
+                let normal = [
+                    e1[1] * e2[2] - e1[2] * e2[1],
+                    e1[2] * e2[0] - e1[0] * e2[2],
+                    e1[0] * e2[1] - e1[1] * e2[0],
+                ];
+                let mid = [0.0, a[1] + c[1], a[2] + c[2]];
+                assert!(normal[1] * mid[1] + normal[2] * mid[2] > 0.0, "{q:?}");
+            }
+            // Modes 1 and 2 (on the pair, a mode and its rotation): the written fields
+            // are the ring's at each parallel, scaled to a largest component of 1.
+            let array = |name: &str| &f.arrays.iter().find(|a| a.name == name).unwrap().data;
+            let theta = |j: usize| 2.0 * std::f64::consts::PI * j as f64 / stations as f64;
+            for k in 0..2 {
+                let q: Vec<f64> = modes.vectors.col(k).iter().copied().collect();
+                let d: Vec<[f64; 3]> = (0..stations)
+                    .flat_map(|j| model.displacements_at(&q, theta(j)))
+                    .collect();
+                let big = d.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+                for (c, name) in ["u", "v", "w"].iter().enumerate() {
+                    let got = array(&format!("mode_{}_{name}", k + 1));
+                    for (p, x) in d.iter().enumerate() {
+                        assert!((got[p] - x[c] / big).abs() < 1e-12, "{name} at {p}");
+                    }
+                }
+                // w = a(s) cos nθ + b(s) sin nθ at the middle node.
+                let i = nx / 2;
+                let (wa, wb) = (
+                    d[i][2],
+                    model.displacements_at(&q, PI / (2 * n) as f64)[i][2],
+                );
+                for j in 0..stations {
+                    let (sn, cs) = (n as f64 * theta(j)).sin_cos();
+                    assert!((d[j * cols + i][2] - (wa * cs + wb * sn)).abs() < 1e-9 * big);
+                }
+                if circ == CircumferentialModel::HarmonicStanding {
+                    // u, w ∝ cos nθ.
+                    assert!(wb.abs() <= 1e-12 * wa.abs(), "{wa} {wb}");
+                }
+            }
+        }
+    }
+
+    fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+        [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+    }
 
     /// A quarter-wave strip is written as the half wave: the images of its nodes across
     /// θ = π/2n, with u and w of opposite sign and v equal, and mirrored quads.
@@ -232,7 +433,7 @@ mod tests {
         let (u, v, w) = (array("mode_1_u"), array("mode_1_v"), array("mode_1_w"));
         let nodes = Nodes::of(&model);
         assert_eq!(nodes.coords.len(), f.points.len());
-        let half = std::f64::consts::PI / n as f64;
+        let half = PI / n as f64;
         for (k, &p) in nodes.mirror.iter().enumerate() {
             let q = model.mesh().node_count() + k;
             assert_eq!((u[q], v[q], w[q]), (-u[p], v[p], -w[p]));

@@ -81,7 +81,7 @@ fn setup(point: &Point, integer: &[String]) -> PointSetup {
             .collect(),
     );
     let revolution = case.geometry.kind.is_revolution();
-    let circ = case.shell.model();
+    let circ = case.circumferential_model();
     let edge = |e| {
         case.boundary
             .edge(e)

@@ -13,11 +13,12 @@ pub struct MeshSpec {
     /// Elements along α1.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub nx: Option<u32>,
-    /// Elements along α2 (around the strip or circumference for shells of revolution).
+    /// Elements along α2 (around the strip or circumference for shells of revolution;
+    /// absent or 1 on a ring, which has none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ny: Option<u32>,
     /// Mesh-convergence check of β_g (see `crate::solve`): absent, on
-    /// where the mesh is the default one (a strip is refined along its generator);
+    /// where the mesh is the default one (a strip or ring is refined along its generator);
     /// `true` also from a given mesh; `false` never.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub converge: Option<bool>,
@@ -74,21 +75,41 @@ pub fn circumferential_name(m: CircumferentialModel) -> &'static str {
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShellSpec {
-    /// Circumferential full waves n >= 1 (required by the strip models).
+    /// Circumferential full waves n >= 1 (required by the strip and ring models).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub n: Option<u32>,
-    /// Default `symmetric_strip`; see [`ShellSpec::model`].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    /// A name of [`CircumferentialModel::ALL`] (read by [`CircumferentialModel::parse`]);
+    /// absent: `harmonic` ([`ShellSpec::model`]).
+    #[serde(
+        default,
+        deserialize_with = "circumferential_model",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub circumferential_model: Option<CircumferentialModel>,
 }
 
+/// `shell.circumferential_model` by the core's names and message
+/// ([`CircumferentialModel::parse`]); toml adds the line and column.
+fn circumferential_model<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> Result<Option<CircumferentialModel>, D::Error> {
+    let name = String::deserialize(d)?;
+    CircumferentialModel::parse("shell.circumferential_model", &name)
+        .map(Some)
+        .map_err(serde::de::Error::custom)
+}
+
 impl ShellSpec {
-    /// The circumferential model, defaulted.
+    /// The circumferential model as given, `harmonic` when absent (the one an analysis
+    /// uses is [`super::Case::circumferential_model`]: with flow at an angle to the
+    /// generator of a mirror-symmetric wall, `harmonic` is solved as `harmonic_pair`).
     pub fn model(&self) -> CircumferentialModel {
-        self.circumferential_model.unwrap_or_default()
+        self.circumferential_model
+            .unwrap_or(CircumferentialModel::Harmonic)
     }
 
-    /// Only cylinders and cones take `[shell]` keys; the strips need n, the full mesh rejects it.
+    /// Only cylinders and cones take `[shell]` keys; the strips and rings need n, the full
+    /// mesh rejects it.
     pub fn validate(&self, kind: GeometryKind) -> Result<(), CaseError> {
         if !kind.is_revolution() {
             let why = format!("for kind = \"{}\" (only cylinders and cones)", kind.name());
@@ -213,7 +234,7 @@ mod tests {
                 .validate(Cylinder)
                 .unwrap_err()
                 .to_string(),
-            "shell.n must be given (or swept) for circumferential_model = \"symmetric_strip\", got nothing"
+            "shell.n must be given (or swept) for circumferential_model = \"harmonic\", got nothing"
         );
         ShellSpec::default().validate(Plate).unwrap();
     }

@@ -55,6 +55,14 @@ pub fn plan(case: &Case) -> Result<Vec<Point>, CaseError> {
         ));
     }
     let count = count as usize;
+    // Flow at an angle anywhere in the case: its `harmonic` points on mirror-symmetric
+    // walls are all solved as the pair of families ([`Case::circumferential_model`]), so
+    // that every flow angle of the sweep sees the same model.
+    let off_axis = !super::along_generator(base.aero.flow_angle_deg)
+        || axes.iter().any(|(a, values)| {
+            a.target() == "aero.flow_angle_deg"
+                && values.iter().any(|v| !super::along_generator(v.as_f64()))
+        });
     let table = base.to_table()?;
     // Each value alone first, so that a value the case cannot read is blamed on its key.
     for (axis, values) in &axes {
@@ -75,7 +83,11 @@ pub fn plan(case: &Case) -> Result<Vec<Point>, CaseError> {
             })
             .collect();
         picks.reverse();
-        let case = overridden(&table, &picks)?;
+        let mut case = overridden(&table, &picks)?;
+        let model = case.resolved_model(off_axis);
+        if model != case.shell.model() {
+            case.shell.circumferential_model = Some(model);
+        }
         case.validate_point()?;
         let params = picks
             .iter()

@@ -403,6 +403,148 @@ fn swept_values_obey_the_case_rules() {
     );
 }
 
+/// The CONE fixture with `model` (absent: the default) and no sweep of θ: a
+/// [0/±θ/90]s wall at θ = `theta`, mirror-symmetric at θ = 0 and 90 only.
+fn ring_cone(model: Option<&str>, theta: f64) -> String {
+    let line = model.map_or(String::new(), |m| {
+        format!("circumferential_model = \"{m}\"")
+    });
+    let src = edit(CONE, "circumferential_model", &line);
+    let src = edit(&src, "theta_deg", "");
+    edit(
+        &src,
+        "thickness",
+        &format!("thickness = 0.04\n[laminate.symbols]\ntheta = {theta}"),
+    )
+}
+
+#[test]
+fn circumferential_models_by_the_cores_names() {
+    // Every name of the core's list, and nothing else; absent is harmonic.
+    for m in CircumferentialModel::ALL {
+        let c = Case::parse(&ring_cone(Some(m.name()), 45.0)).unwrap();
+        assert_eq!(c.shell.circumferential_model, Some(m));
+        assert_eq!(c.circumferential_model(), m);
+        if m != CircumferentialModel::Full {
+            c.validate().unwrap();
+        }
+    }
+    let c = Case::from_toml_str(&ring_cone(None, 45.0)).unwrap();
+    assert_eq!(c.shell.circumferential_model, None);
+    assert_eq!(c.shell.model(), CircumferentialModel::Harmonic);
+    assert_eq!(
+        crate::model::model_options(&plan(&c).unwrap()[0].case).circumferential,
+        CircumferentialModel::Harmonic
+    );
+    let m = err(&ring_cone(Some("ring"), 45.0));
+    let names: Vec<&str> = CircumferentialModel::ALL.iter().map(|m| m.name()).collect();
+    assert!(
+        m.contains(&format!(
+            "shell.circumferential_model must be one of {}, got \"ring\"",
+            names.join(", ")
+        )) && m.contains("line")
+            && m.contains("column"),
+        "{m}"
+    );
+}
+
+#[test]
+fn ring_models_need_n_and_one_element_around() {
+    for m in ["harmonic", "harmonic_standing", "harmonic_pair"] {
+        let src = edit(&ring_cone(Some(m), 45.0), "n =", "");
+        assert_eq!(
+            err(&src),
+            format!(
+                "shell.n must be given (or swept) for circumferential_model = \"{m}\", got nothing"
+            )
+        );
+        let src = format!("{}\n[mesh]\nny = 4\n", ring_cone(Some(m), 45.0));
+        assert_eq!(
+            err(&src),
+            format!(
+                "mesh.ny must be 1 (or absent) for shell.circumferential_model = \"{m}\" (a ring has no circumferential mesh), got 4"
+            )
+        );
+        let one = format!("{}\n[mesh]\nny = 1\nnx = 12\n", ring_cone(Some(m), 45.0));
+        Case::from_toml_str(&one).unwrap();
+        // Swept, each point obeys it.
+        let swept = edit(&ring_cone(Some(m), 45.0), "[sweep]", "\"mesh.ny\" = [1, 2]");
+        assert!(err(&swept).starts_with("mesh.ny must be 1 (or absent)"));
+    }
+    // The absent model is a ring; a strip takes ny.
+    let src = format!("{}\n[mesh]\nny = 4\n", ring_cone(None, 45.0));
+    assert!(err(&src).contains("for shell.circumferential_model = \"harmonic\""));
+    let strip = format!(
+        "{}\n[mesh]\nny = 4\n",
+        ring_cone(Some("symmetric_strip"), 45.0)
+    );
+    Case::from_toml_str(&strip).unwrap();
+}
+
+#[test]
+fn harmonic_carries_flow_at_an_angle_as_the_pair() {
+    let angled = |src: &str, psi: f64| edit(src, "[aero]", &format!("flow_angle_deg = {psi}"));
+    let models = |src: &str| -> Vec<CircumferentialModel> {
+        plan(&Case::from_toml_str(src).unwrap())
+            .unwrap()
+            .iter()
+            .map(|p| p.case.circumferential_model())
+            .collect()
+    };
+    use CircumferentialModel::{Harmonic, HarmonicPair};
+    // A mirror-symmetric wall (θ = 0: [0/0/0/90]s): one standing family along the
+    // generator, the pair at an angle; absent or given, the same.
+    for model in [None, Some("harmonic")] {
+        let cross = ring_cone(model, 0.0);
+        assert!(models(&cross).iter().all(|&m| m == Harmonic));
+        assert!(
+            models(&angled(&cross, 180.0))
+                .iter()
+                .all(|&m| m == Harmonic)
+        );
+        let at = angled(&cross, 30.0);
+        let c = Case::from_toml_str(&at).unwrap();
+        assert_eq!(c.circumferential_model(), HarmonicPair);
+        assert!(models(&at).iter().all(|&m| m == HarmonicPair));
+        // In a sweep over ψ every point is the pair, ψ = 0 too.
+        let swept = edit(&cross, "[sweep]", "flow_angle_deg = [0, 30]");
+        let points = plan(&Case::from_toml_str(&swept).unwrap()).unwrap();
+        assert_eq!(points.len(), 24);
+        for p in &points {
+            assert_eq!(p.case.shell.circumferential_model, Some(HarmonicPair));
+        }
+        let along = edit(&cross, "[sweep]", "\"aero.flow_angle_deg\" = [0, 180]");
+        assert!(models(&along).iter().all(|&m| m == Harmonic));
+    }
+    // An angle-ply wall: harmonic is the pair in the core already, and says harmonic.
+    assert!(
+        models(&angled(&ring_cone(None, 45.0), 30.0))
+            .iter()
+            .all(|&m| m == Harmonic)
+    );
+    // A θ sweep: only the mirror-symmetric walls are renamed.
+    let theta = edit(
+        &angled(&ring_cone(None, 0.0), 30.0),
+        "[sweep]",
+        "theta_deg = [0, 45]",
+    );
+    let theta = edit(&theta, "[laminate.symbols]", "");
+    let theta = edit(&theta, "theta = ", "");
+    let m = models(&theta);
+    assert_eq!(m.len(), 24);
+    assert!(m[..12].iter().all(|&m| m == HarmonicPair), "{m:?}");
+    assert!(m[12..].iter().all(|&m| m == Harmonic), "{m:?}");
+    // The one standing family takes no flow at an angle, whatever the wall.
+    for theta in [0.0, 45.0] {
+        let m = err(&angled(&ring_cone(Some("harmonic_standing"), theta), 30.0));
+        assert_eq!(
+            m,
+            "aero.flow_angle_deg must be 0 or 180 with shell.circumferential_model = \"harmonic_standing\" (its modes are symmetric about the generator; use \"harmonic\" or \"harmonic_pair\" for flow at an angle), got 30"
+        );
+    }
+    Case::from_toml_str(&angled(&ring_cone(Some("harmonic_pair"), 0.0), 30.0)).unwrap();
+}
+
 #[test]
 fn flow_at_an_angle_needs_a_strip_that_can_carry_it() {
     // The cone of the fixtures is a cyclic strip: any angle.
@@ -416,7 +558,8 @@ fn flow_at_an_angle_needs_a_strip_that_can_carry_it() {
     );
     let m = err(&sym);
     assert!(
-        m.starts_with("aero.flow_angle_deg must be 0 or 180 with shell.circumferential_model = \"symmetric_strip\""),
+        m.starts_with("aero.flow_angle_deg must be 0 or 180 with shell.circumferential_model = \"symmetric_strip\"")
+            && m.contains("use \"harmonic\" or \"harmonic_pair\" for flow at an angle"),
         "{m}"
     );
     assert!(m.ends_with("got 30"), "{m}");

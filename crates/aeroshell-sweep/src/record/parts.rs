@@ -157,7 +157,7 @@ impl LociRecord {
 }
 
 /// Edge conditions as applied, by edge; on shells of revolution y0, y1 are `symmetry`
-/// (symmetric strip) or `periodic` (cyclic strip, full mesh).
+/// (symmetric strip) or `periodic` (cyclic strip, full mesh, ring).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct BoundaryNames {
     /// α1 = 0.

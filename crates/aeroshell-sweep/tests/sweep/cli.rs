@@ -1,6 +1,6 @@
 //! The `sweep` binary: output files, thread-count independence, errors, `--check`.
 
-use super::support::{plate, plate_flow_sweep, scratch, sweep};
+use super::support::{cylinder, plate, plate_flow_sweep, scratch, sweep};
 
 #[test]
 fn results_do_not_depend_on_the_thread_count() {
@@ -137,4 +137,65 @@ fn vg_writes_loci_and_plots() {
     assert!(!dir.join("plain/vg_0.svg").exists());
     let text = std::fs::read_to_string(dir.join("plain/results.json")).unwrap();
     assert!(!text.contains("\"loci\""));
+}
+
+/// `--vtu` of a ring: the closed surface around the whole circumference (8 parallels per
+/// wave, at least 48, of its 7 generator nodes: 112 × 7 points on the cylinder, 112 × 6
+/// quads), with the natural and flutter mode fields of the ring at every parallel.
+#[test]
+fn vtu_of_a_ring_maps_the_modes_around_the_circumference() {
+    let dir = scratch("cli-ring-vtu");
+    std::fs::write(dir.join("ring.toml"), cylinder("", "n = [14]")).unwrap();
+    let out = sweep(&dir, &["ring.toml", "--vtu", "-q", "--out", "ring"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let vtu = std::fs::read(dir.join("ring/modes_0.vtu")).unwrap();
+    let vtk = vtkio::Vtk::parse_xml(&vtu[..]).unwrap();
+    let vtkio::model::DataSet::UnstructuredGrid { pieces, .. } = vtk.data else {
+        panic!("not an unstructured grid");
+    };
+    let vtkio::model::Piece::Inline(piece) = &pieces[0] else {
+        panic!("piece not inline");
+    };
+    let (stations, nodes) = (8 * 14, 7);
+    assert_eq!(piece.num_points(), stations * nodes);
+    assert_eq!(piece.cells.types.len(), stations * (nodes - 1));
+    let points: Vec<f64> = piece.points.clone().cast_into().unwrap();
+    for p in points.chunks(3) {
+        assert!((p[1].hypot(p[2]) - 8.0).abs() < 1e-9, "{p:?}");
+    }
+    let array = |name: &str| -> Vec<f64> {
+        piece
+            .data
+            .point
+            .iter()
+            .find_map(|a| match a {
+                vtkio::model::Attribute::DataArray(d) if d.name == name => {
+                    d.data.clone().cast_into()
+                }
+                _ => None,
+            })
+            .unwrap_or_else(|| panic!("{name} missing"))
+    };
+    for name in [
+        "mode_1_w",
+        "mode_4_v",
+        "flutter_re_w",
+        "flutter_im_w",
+        "flutter_re_u",
+    ] {
+        assert_eq!(array(name).len(), stations * nodes, "{name}");
+    }
+    // The standing family of the isotropic wall: w ∝ cos 14θ at every generator node.
+    let w = array("mode_1_w");
+    let mid = nodes / 2;
+    for k in 0..stations {
+        let t = 2.0 * std::f64::consts::PI * k as f64 / stations as f64;
+        let want = w[mid] * (14.0 * t).cos();
+        assert!((w[k * nodes + mid] - want).abs() < 1e-9, "parallel {k}");
+    }
+    assert!(array("flutter_re_w").iter().any(|x| x.abs() > 0.0));
 }

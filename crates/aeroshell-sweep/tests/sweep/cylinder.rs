@@ -6,7 +6,7 @@ use aeroshell_sweep::{Case, RunOptions, run_case};
 #[test]
 fn minimize_picks_the_argmin_over_n() {
     let src = cylinder(
-        "",
+        "circumferential_model = \"symmetric_strip\"",
         "n = [11, 12, 13]\nminimize = [\"beta_cr\", \"frequency_1\"]",
     );
     let out = run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default()).unwrap();
@@ -93,6 +93,7 @@ edges = "simply_supported"
 [aero]
 [shell]
 n = 3
+circumferential_model = "symmetric_strip"
 {mesh}
 "#
         )
@@ -133,11 +134,11 @@ fn an_aliased_strip_mode_is_checked_around_the_circumference() {
             60.0,
             "x0 = \"clamped\"\nx1 = \"simply_supported\"",
             2,
-            extra,
+            &extra.replace("{model}", "circumferential_model = \"symmetric_strip\""),
         )
     };
     let run = |src: String| first_point(&src);
-    let checked = run(cone(""));
+    let checked = run(cone("{model}"));
     let history = checked.mesh_history.clone().unwrap();
     let meshes: Vec<_> = history.iter().map(|s| (s.nx, s.ny)).collect();
     // Refined along the generator (every point is confirmed there) and around it.
@@ -147,7 +148,7 @@ fn an_aliased_strip_mode_is_checked_around_the_circumference() {
         checked.circumferential_purity.unwrap() > 0.9999,
         "{checked:?}"
     );
-    let fine = run(cone("[mesh]\nnx = 40\nny = 16\n"));
+    let fine = run(cone("{model}\n[mesh]\nnx = 40\nny = 16\n"));
     assert_eq!(fine.mesh_history, None);
     assert_eq!(fine.mode_count_converged, Some(true));
     let cyclic = run(cone(
@@ -169,7 +170,15 @@ fn an_aliased_strip_mode_is_checked_around_the_circumference() {
 /// 0.5 % of a 90 × 12 strip's on the default mesh already.
 #[test]
 fn a_cone_with_a_hump_converges_on_beta_g() {
-    let cone = |extra: &str| t300_cone(15.0, "edges = \"simply_supported\"", 5, extra);
+    let cone = |extra: &str| {
+        let strip = "circumferential_model = \"symmetric_strip\"";
+        t300_cone(
+            15.0,
+            "edges = \"simply_supported\"",
+            5,
+            &format!("{strip}\n{extra}"),
+        )
+    };
     let run = |src: String| first_point(&src);
     let checked = run(cone(""));
     let history = checked.mesh_history.clone().unwrap();
@@ -182,4 +191,155 @@ fn a_cone_with_a_hump_converges_on_beta_g() {
     assert!((b / f - 1.0).abs() <= 5e-3, "{b} vs {f}");
     let default = history[0].beta_g.unwrap();
     assert!((default / f - 1.0).abs() <= 5e-3, "{default} vs {f}");
+}
+
+/// The default model of a shell is the ring (`harmonic`): an n-scan through the runner on
+/// one element row (6 × 1), every point `periodic` around, with the frequencies and β_cr
+/// of the symmetric strip's n-wave family within the strip's circumferential
+/// discretisation (an isotropic wall: both exact in kind), and the same minima over n.
+#[test]
+fn a_ring_n_scan_agrees_with_the_symmetric_strip() {
+    let scan = "n = [11, 12, 13]\nminimize = [\"beta_cr\", \"frequency_1\"]";
+    let run = |shell: &str| {
+        run_case(
+            &Case::from_toml_str(&cylinder(shell, scan)).unwrap(),
+            &RunOptions::default(),
+        )
+        .unwrap()
+    };
+    let ring = run("");
+    let strip = run("circumferential_model = \"symmetric_strip\"");
+    for (r, s) in ring.points.iter().zip(&strip.points) {
+        assert_eq!(r.status, "ok");
+        assert_eq!(r.circumferential_model.as_deref(), Some("harmonic"));
+        assert_eq!((r.mesh_nx, r.mesh_ny), (6, 1));
+        assert_eq!(
+            (r.boundary.y0.as_str(), r.boundary.y1.as_str()),
+            ("periodic", "periodic")
+        );
+        assert_eq!(r.circumferential_purity, None);
+        assert!(r.dofs.unwrap() < s.dofs.unwrap());
+        let (fr, fs) = (
+            r.frequencies_rad_s.as_ref().unwrap(),
+            s.frequencies_rad_s.as_ref().unwrap(),
+        );
+        for (a, b) in fr.iter().zip(fs).take(6) {
+            assert!((a / b - 1.0).abs() < 1e-3, "{a} vs {b}");
+        }
+        assert_eq!(r.coalescing_modes, s.coalescing_modes);
+        let (a, b) = (r.beta_cr.unwrap(), s.beta_cr.unwrap());
+        assert!((a / b - 1.0).abs() < 1e-3, "{a} vs {b}");
+    }
+    for (r, s) in ring.critical.iter().zip(&strip.critical) {
+        assert_eq!(
+            (r.quantity.as_str(), r.index),
+            (s.quantity.as_str(), s.index)
+        );
+    }
+    assert_eq!(ring.critical[0].index, Some(1), "beta_cr least at n = 12");
+}
+
+/// The mesh check of a ring refines the generator only (ny stays 1): the 15° [0/90/0]
+/// T300 cone at n = 5 of `a_cone_with_a_hump_converges_on_beta_g` settles on 20, 30, 45
+/// ring elements within 0.5 % of a 60-element ring and of a 90 × 12 symmetric strip.
+#[test]
+fn a_ring_mesh_check_refines_along_the_generator_only() {
+    let cone = |extra: &str| t300_cone(15.0, "edges = \"simply_supported\"", 5, extra);
+    let checked = first_point(&cone(""));
+    let history = checked.mesh_history.clone().unwrap();
+    assert!(history.len() >= 2, "{history:?}");
+    for (k, s) in history.iter().enumerate() {
+        assert_eq!((s.nx, s.ny), ([20, 30, 45, 68][k], 1), "{history:?}");
+    }
+    assert_eq!(checked.mesh_converged, Some(true), "{history:?}");
+    assert_eq!(
+        (checked.mesh_nx, checked.mesh_ny),
+        (history.last().unwrap().nx, 1)
+    );
+    let fine = first_point(&cone("[mesh]\nnx = 60\n"));
+    let strip = first_point(&cone(
+        "circumferential_model = \"symmetric_strip\"\n[mesh]\nnx = 90\nny = 12\n",
+    ));
+    let b = checked.beta_g.unwrap();
+    for other in [fine.beta_g.unwrap(), strip.beta_g.unwrap()] {
+        assert!((b / other - 1.0).abs() <= 5e-3, "{b} vs {other}");
+    }
+}
+
+/// Flow at an angle to the generator of a mirror-symmetric wall: `harmonic` (one standing
+/// family there) is solved as `harmonic_pair` at every flow angle of the case, and says
+/// so; along the generator the pair (a mode and its rotation, twice the modes) has the
+/// standing family's β_g.
+#[test]
+fn flow_at_an_angle_on_a_mirror_symmetric_ring_is_the_pair() {
+    let cone = |modes: usize, sweep: &str| {
+        t300_cone(
+            15.0,
+            "edges = \"simply_supported\"",
+            5,
+            &format!("[mesh]\nnx = 12\nconverge = false\n[modes]\ncount = {modes}\n{sweep}"),
+        )
+    };
+    let run = |src: String| {
+        run_case(&Case::from_toml_str(&src).unwrap(), &RunOptions::default())
+            .unwrap()
+            .points
+    };
+    let pair = run(cone(24, "[sweep]\nflow_angle_deg = [0, 30]"));
+    for p in &pair {
+        assert_eq!(p.status, "ok");
+        assert_eq!(p.circumferential_model.as_deref(), Some("harmonic_pair"));
+        assert!(p.beta_g.is_some_and(|b| b.is_finite() && b > 0.0));
+    }
+    let standing = &run(cone(12, ""))[0];
+    assert_eq!(standing.circumferential_model.as_deref(), Some("harmonic"));
+    let f = standing.frequencies_rad_s.as_ref().unwrap();
+    let fp = pair[0].frequencies_rad_s.as_ref().unwrap();
+    for (k, w) in f.iter().enumerate().take(6) {
+        for w2 in &fp[2 * k..2 * k + 2] {
+            assert!((w2 / w - 1.0).abs() < 1e-9, "{w2} vs {w}");
+        }
+    }
+    let (a, b) = (pair[0].beta_g.unwrap(), standing.beta_g.unwrap());
+    assert!((a / b - 1.0).abs() < 1e-6, "{a} vs {b}");
+}
+
+/// An angle-ply wall (the seed's Fig. 7 cylinder at n = 17): `harmonic` is the exact pair
+/// of helical families, a travelling wave complex from β = 0⁺ whose β_g is an order of
+/// magnitude below the coalescence of the one standing family (`harmonic_standing`, the
+/// seed's standing-wave assumption).
+#[test]
+fn an_angle_ply_ring_shows_the_travelling_wave() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../cases/fig07_cylinder_quasi_iso_nscan.toml"
+    );
+    let base = std::fs::read_to_string(path).unwrap();
+    // The case without its n-scan and [expected], at n = 17 on its default mesh.
+    let head = &base[..base.find("[sweep]").unwrap()];
+    let at = |model: &str| {
+        let src: String = head
+            .lines()
+            .filter(|l| !l.starts_with("circumferential_model"))
+            .map(|l| match l {
+                "[shell]" => format!("[shell]\nn = 17\ncircumferential_model = \"{model}\"\n"),
+                _ => format!("{l}\n"),
+            })
+            .collect();
+        first_point(&format!("{src}[mesh]\nconverge = false\n"))
+    };
+    let exact = at("harmonic");
+    let standing = at("harmonic_standing");
+    assert_eq!(exact.circumferential_model.as_deref(), Some("harmonic"));
+    assert_eq!(exact.beta_cr, exact.beta_g);
+    assert!(
+        exact
+            .warnings
+            .iter()
+            .any(|w| w.contains("complex from beta = 0+")),
+        "{exact:?}"
+    );
+    assert!(standing.warnings.is_empty(), "{standing:?}");
+    let (e, s) = (exact.beta_g.unwrap(), standing.beta_g.unwrap());
+    assert!(e < 0.2 * s, "{e} vs {s}");
 }
