@@ -668,7 +668,7 @@ fn angle_ply_cyclic_strip_converges_to_the_ring_pair() {
 /// Order of convergence along the generator: the simply supported steel cylinder at
 /// n = 16 on 5, 10, 20, 40 ring elements. The second to fourth frequencies against the
 /// Ritz solution fall with observed orders 4.65–5.19 per halving (asserted in [4, 6):
-/// h⁴ or faster for cubic Hermite; the first is within 1e-10 already on 10 elements and
+/// h⁴ or faster for cubic Hermite; the first is within 1e-10 already on 20 elements and
 /// runs into the eigen-solver's round-off). β_cr on a fixed 12-mode basis (g = 0)
 /// against the Ritz system on its lowest 12 modes: its error changes sign between 10 and
 /// 20 elements (−6.7e-5, then 7.3e-8), so the orders (2.8, 9.9, 4.0) follow no single
