@@ -8,6 +8,7 @@ mod panels;
 mod plates;
 mod properties;
 mod required_damping;
+mod ring;
 /// The independent solutions the tests compare with (`crates/aeroshell-reference`).
 use aeroshell_reference as reference;
 mod shells;

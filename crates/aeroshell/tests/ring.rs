@@ -787,15 +787,14 @@ fn flow_at_an_angle_needs_the_pair() {
     assert_strip_converges_to("psi = 30 beta_g", beta_g(HarmonicPair, None), strip);
 }
 
-/// Known defect of the flutter march (not of the ring): a branch counts as complex when
-/// |Im λ| exceeds 1e-7 × the largest |λ| of the whole basis (`march::complex_threshold`),
-/// so on a basis reaching the ring's in-plane modes (ω² up to 1e12 against the pair's
-/// 4e6) a coalescence is seen only well past its onset. The steel cylinder at n = 18
+/// A branch is complex when |Im λ| exceeds 1e-7 of its own |λ| (`march::is_complex`), not
+/// of the basis's largest: a basis reaching the ring's in-plane modes (ω² up to 1e12
+/// against the pair's 4e6) would otherwise see a coalescence only well past its onset
+/// (98.49 on 90 modes, 121.07 on all 122). The steel cylinder at n = 18
 /// (20 elements, 122 DOFs, g = 0): the reduced eigenvalues are the same on 40, 60 and 90
 /// modes (the pair is λ = 4.2307e6 ± 6.4e3 i at β = 98.2 on each), and β_cr must be the
 /// Ritz value 98.0959 on each (within 1e-4), as the core's full-order check finds.
 #[test]
-#[ignore = "flutter march: complex threshold relative to the basis's largest |λ| (a ring basis spans its whole spectrum)"]
 fn beta_cr_on_a_wide_ring_basis_is_the_onset() {
     let shell = steel_cylinder();
     let n = 18;
@@ -812,15 +811,13 @@ fn beta_cr_on_a_wide_ring_basis_is_the_onset() {
     }
 }
 
-/// Known defect of the flutter march (not of the ring): on a mirror-symmetric wall in flow
-/// along the generator the pair's two families are uncoupled, so its degenerate pairs
-/// (a mode and its rotation) stay real to their coalescence, and the pair's β_cr must be
-/// the standing family's onset (steel cylinder, n = 16, 10 elements: 91.2947, β_g
-/// 92.9195 on both). The march takes round-off on a degenerate pair for a helical pair
-/// complex from β = 0⁺ and reports β_cr = β_g with that warning; the cyclic strip of
-/// the isotropic cylinder does the same.
+/// On a mirror-symmetric wall in flow along the generator the pair's two families are
+/// uncoupled, so its degenerate pairs (a mode and its rotation) stay real to their
+/// coalescence, which both copies reach at once: the pair's β_cr is the standing
+/// family's onset (steel cylinder, n = 16, 10 elements: 91.2947, β_g 92.9195 on both),
+/// with the coalescing modes told apart from the copies and no "complex from β = 0⁺"
+/// warning.
 #[test]
-#[ignore = "flutter march: a degenerate pair of a mirror-symmetric wall taken for a helical pair"]
 fn pair_on_a_mirror_symmetric_wall_has_the_standing_onset() {
     let shell = steel_cylinder();
     let n = 16;

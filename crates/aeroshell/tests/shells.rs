@@ -792,3 +792,62 @@ fn cone_survey_against_ritz() {
     );
     assert!(left >= total / 3, "{left} of {total}");
 }
+
+/// The Fig. 7 [0/±45/90]s graphite–epoxy cylinder: the one-family ring
+/// (`harmonic_standing`, the seed's standing-wave assumption with the cos–sin coupling
+/// dropped) against the symmetric strip refined around the circumference (which also
+/// couples the harmonics 0, 2n, 3n, … of its n waves), β_cr and β_g for n = 12, 17, 27
+/// (g = 0.01). Run with `--ignored --nocapture`; docs/method.md quotes its table.
+#[test]
+#[ignore = "study: ≈ 1 min"]
+fn standing_ring_against_refined_symmetric_strip_fig7() {
+    let mat = aeroshell::laminate::Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
+    let lam = Laminate::from_layup(mat, "[0/±45/90]s", 0.04, &[]).unwrap();
+    let g = Geometry::Cylinder {
+        length: 40.0,
+        radius: 20.0,
+    };
+    let solve = |n: usize, circumferential, nx: usize, ny: Option<usize>| {
+        let m = Model::new(
+            g,
+            lam.clone(),
+            Boundary::all(EdgeCondition::SimplySupported),
+            ModelOptions {
+                n: Some(n),
+                nx: Some(nx),
+                ny,
+                circumferential,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let r = m
+            .flutter(&Flow::default(), &FlutterOptions::default())
+            .unwrap();
+        (r.beta_cr.unwrap(), r.beta_g.unwrap())
+    };
+    println!(
+        "n   ring(30) beta_cr beta_g | strip 30x8 | strip 30x12 | (strip - ring)/ring beta_cr"
+    );
+    let mut last = 0.0;
+    for n in [12, 17, 22, 27] {
+        let ring = solve(n, CircumferentialModel::HarmonicStanding, 30, None);
+        let s8 = solve(n, CircumferentialModel::SymmetricStrip, 30, Some(8));
+        let s12 = solve(n, CircumferentialModel::SymmetricStrip, 30, Some(12));
+        println!(
+            "{n:2} {:9.4} {:9.4} | {:9.4} {:9.4} | {:9.4} {:9.4} | {:+.2} %",
+            ring.0,
+            ring.1,
+            s8.0,
+            s8.1,
+            s12.0,
+            s12.1,
+            100.0 * (s12.0 - ring.0) / ring.0
+        );
+        // The strip has converged around the circumference; the difference is the model's.
+        assert!(rel(s8.0, s12.0) < 1e-3, "n = {n}: strip {s8:?} {s12:?}");
+        let d = rel(s12.0, ring.0);
+        assert!(d > last, "n = {n}: the difference {d} does not grow with n");
+        last = d;
+    }
+}

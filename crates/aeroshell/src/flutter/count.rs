@@ -307,6 +307,12 @@ pub(super) fn solve(
     finish(model, red, einfo, flow, opts, lp, opts.extend_past_boundary)
 }
 
+/// An onset of a pair degenerate at β = 0 below this share of the search limit is 0⁺:
+/// with g = 0 the march brackets such a pair down to where round-off tells complex from
+/// real. A degenerate pair whose copies stay real (a mirror-symmetric wall's mode and its
+/// rotation, uncoupled) and that coalesces later has a genuine onset far above it.
+const FROM_ZERO_ONSET: f64 = 1e-4;
+
 /// The flutter mode is the eigenvector at β_onset (1 + this): just inside the interval,
 /// where the pair is complex and distinct (at the onset itself the two eigenvectors
 /// coincide).
@@ -354,9 +360,12 @@ pub(super) fn finish(
     let first = critical.map(|k| found[k].clone());
     let omega2 = &red.modes.omega2[..n];
     // A pair degenerate at β = 0 that turns complex at once has no onset: β_cr = β_g.
-    let from_zero = first
-        .as_ref()
-        .is_some_and(|c| is_degenerate(omega2[c.modes0.0], omega2[c.modes0.1]));
+    // (Opened at 0⁺ by the march, or, with g = 0, bracketed down to round-off.)
+    let from_zero = first.as_ref().is_some_and(|c| {
+        c.beta_onset == 0.0
+            || (is_degenerate(omega2[c.modes0.0], omega2[c.modes0.1])
+                && c.beta_onset <= FROM_ZERO_ONSET * beta_max)
+    });
     let beta_g = crossing.map(|x| x.beta);
     let undamped_beta_cr = match from_zero {
         true => beta_g,

@@ -5,7 +5,7 @@
 //! μ, is exact when C̄ = μ c I (no in-plane inertia in the modes, no structural
 //! damping); it is reported beside the companion-form answer.
 
-use super::march::{COMPLEX_SHARE, eigenvalues};
+use super::march::{complex_scale, eigenvalues, is_complex};
 use super::result::{Coalescence, DampedBoundary};
 use super::{AeroDamping, Flow};
 use crate::eigen::nonsymmetric::nonsymmetric_eigenvalues;
@@ -235,10 +235,10 @@ fn eq16_boundary(
     let holds = |b: f64| -> Result<(bool, ())> {
         let g = flow.damping.map_or(0.0, |d: AeroDamping| d.mu(b)) * c;
         let lam = eigenvalues(omega2, ka, b)?;
-        let scale = lam.iter().map(|z| z.norm()).fold(0.0, f64::max);
-        let yes = lam.iter().any(|z| {
-            z.im.abs() > COMPLEX_SHARE * scale && z.re > 0.0 && z.im * z.im / z.re >= g * g
-        });
+        let scale = complex_scale(&lam);
+        let yes = lam
+            .iter()
+            .any(|&z| is_complex(z, scale) && z.re > 0.0 && z.im * z.im / z.re >= g * g);
         Ok((yes, ()))
     };
     Ok(first_where(probes, 0, tol, holds)?.map(|(b, _, _)| b))

@@ -22,7 +22,7 @@ const BRACKET: [f64; 2] = [0.8, 1.2];
 const TOLERANCE: f64 = 1e-5;
 
 /// Does the full-order system have a complex pair among its [`LOWEST`] eigenvalues at β
-/// (|Im λ| above [`super::march::COMPLEX_SHARE`] of the largest)?
+/// ([`super::march::is_complex`])?
 fn has_complex(k: &Mat<f64>, ka: &Mat<f64>, m: &Mat<f64>, sigma: f64, beta: f64) -> Result<bool> {
     let n = k.nrows();
     let a = Mat::from_fn(n, n, |i, j| {
@@ -34,10 +34,8 @@ fn has_complex(k: &Mat<f64>, ka: &Mat<f64>, m: &Mat<f64>, sigma: f64, beta: f64)
         .map_err(|e| Error::linalg("full-order flutter eigenproblem", e))?;
     th.sort_by(|p, q| q.norm().total_cmp(&p.norm()));
     let lam: Vec<_> = th.iter().take(LOWEST).map(|t| t.inv()).collect();
-    let scale = lam.iter().map(|z| z.norm()).fold(0.0, f64::max);
-    Ok(lam
-        .iter()
-        .any(|z| z.im.abs() > super::march::COMPLEX_SHARE * scale))
+    let scale = super::march::complex_scale(&lam);
+    Ok(lam.iter().any(|&z| super::march::is_complex(z, scale)))
 }
 
 /// β_cr of the full-order system, bracketed within [`BRACKET`] × `beta_modal` and refined

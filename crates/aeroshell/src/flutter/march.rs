@@ -217,7 +217,7 @@ fn solve_into(
     Ok(lam)
 }
 
-/// |Im λ| above this share of the largest |λ| makes a branch complex: round-off on
+/// |Im λ| above this share of |λ| makes a branch complex ([`is_complex`]): round-off on
 /// exactly decoupled or degenerate modes stays far below it, and the interval of a pair
 /// just past its onset (|Im λ| ∝ √(β − β*)) is above it within a refine tolerance.
 pub(super) const COMPLEX_SHARE: f64 = 1e-7;
@@ -245,15 +245,29 @@ const MIN_DIVISOR_STEP: f64 = 1e-12;
 /// whose g rises further matched the wrong eigenvalue.
 const PEAK_MAX_RISE: f64 = 2.0;
 
-/// The threshold on |Im λ| above which a branch is complex ([`COMPLEX_SHARE`]).
-fn complex_threshold(lam: &[c64]) -> f64 {
-    COMPLEX_SHARE * lam.iter().map(|z| z.norm()).fold(0.0, f64::max)
+/// |Im λ| at or below this share of the largest |λ| is round-off of the eigen-solve
+/// (its backward error is of the order of machine precision times the matrix norm):
+/// a guard under [`COMPLEX_SHARE`] for the lowest branches of a wide basis.
+const ROUND_OFF_IM: f64 = 1e-12;
+
+/// The largest |λ|: the scale of the eigen-solve's round-off ([`is_complex`]).
+pub(super) fn complex_scale(lam: &[c64]) -> f64 {
+    lam.iter().map(|z| z.norm()).fold(0.0, f64::max)
+}
+
+/// Whether a branch is complex: |Im λ| above [`COMPLEX_SHARE`] of its own |λ| and above
+/// round-off ([`ROUND_OFF_IM`] of `scale`, the largest |λ|). Relative to its own |λ|, so
+/// that a wide basis (a ring's in-plane modes reach ω² 10⁵ × the flutter pair's) does not
+/// raise the bar of its lowest pairs and find their onset late.
+pub(super) fn is_complex(z: c64, scale: f64) -> bool {
+    let im = z.im.abs();
+    im > COMPLEX_SHARE * z.norm() && im > ROUND_OFF_IM * scale
 }
 
 /// Which branches are complex.
 fn complex_state(lam: &[c64]) -> Vec<bool> {
-    let t = complex_threshold(lam);
-    lam.iter().map(|z| z.im.abs() > t).collect()
+    let scale = complex_scale(lam);
+    lam.iter().map(|&z| is_complex(z, scale)).collect()
 }
 
 fn predict(lam: &[c64], dlam: &[c64], step: f64) -> Vec<c64> {
@@ -525,8 +539,8 @@ impl March {
     /// so. Branches of different blocks cross freely and are not looked at.
     fn may_hide_interval(&self, new: &[c64], h: f64) -> bool {
         let t = self.search.trusted.min(new.len());
-        let thr = complex_threshold(new);
-        let real = |k: usize| k < t && !self.state[k] && new[k].im.abs() <= thr;
+        let scale = complex_scale(new);
+        let real = |k: usize| k < t && !self.state[k] && !is_complex(new[k], scale);
         for g in self.solver.groups() {
             let idx: Vec<usize> = g.iter().copied().filter(|&k| real(k)).collect();
             for (a, &i) in idx.iter().enumerate() {
@@ -843,10 +857,13 @@ impl March {
     /// it, on the branch's block alone.
     fn find_divergence(&mut self, beta: f64, new: &[c64]) -> Result<()> {
         let t = self.search.trusted.min(new.len());
-        let thr = complex_threshold(new);
+        let scale = complex_scale(new);
         let crossing: Vec<usize> = (0..t)
             .filter(|&i| {
-                !self.state[i] && new[i].im.abs() <= thr && self.lam[i].re > 0.0 && new[i].re <= 0.0
+                !self.state[i]
+                    && !is_complex(new[i], scale)
+                    && self.lam[i].re > 0.0
+                    && new[i].re <= 0.0
             })
             .collect();
         for i in crossing {
@@ -888,12 +905,12 @@ impl March {
         let onset: Vec<usize> = (0..n).filter(|&i| new_state[i] && !self.state[i]).collect();
         let ended: Vec<usize> = (0..n).filter(|&i| !new_state[i] && self.state[i]).collect();
         let mut out = Vec::new();
-        for pair in pairs(&onset, new) {
+        for pair in pairs(&onset, new, &self.omega2) {
             if pair.1 < self.search.trusted {
                 out.push(Event { pair, onset: true });
             }
         }
-        for pair in pairs(&ended, &self.lam) {
+        for pair in pairs(&ended, &self.lam, &self.omega2) {
             if self.open.iter().any(|&k| self.found[k].modes0 == pair) {
                 out.push(Event { pair, onset: false });
             }
@@ -972,8 +989,8 @@ impl March {
         // The pair is in its new state when both branches are complex (onset) or both
         // real (end).
         let is_new = |l: &[c64]| {
-            let t = complex_threshold(l);
-            let c = (l[a].im.abs() > t, l[b].im.abs() > t);
+            let scale = complex_scale(l);
+            let c = (is_complex(l[a], scale), is_complex(l[b], scale));
             if ev.onset { c.0 && c.1 } else { !c.0 && !c.1 }
         };
         let probe = self.guide.filter(|&g| g > self.beta && g < nb);
@@ -1005,18 +1022,23 @@ pub fn coalescences(
 }
 
 /// Groups branches that changed state together into conjugate pairs (ascending).
-fn pairs(idx: &[usize], lam: &[c64]) -> Vec<(usize, usize)> {
+fn pairs(idx: &[usize], lam: &[c64], omega2: &[f64]) -> Vec<(usize, usize)> {
     let mut left: Vec<usize> = idx.to_vec();
     let mut out = Vec::new();
     while let Some(a) = left.pop() {
         if left.is_empty() {
             break;
         }
-        let (k, _) = left
+        let dist = |b: usize| (lam[b] - lam[a].conj()).norm();
+        let best = left.iter().map(|&b| dist(b)).fold(f64::INFINITY, f64::min);
+        // Two copies of one coalescence (a mirror-symmetric wall's mode and its rotation,
+        // uncoupled) give the same conjugate twice: of the partners as close as the best,
+        // the one not degenerate with `a` at β = 0 is its coalescence partner.
+        let tie = best + ROUND_OFF_IM * lam[a].norm();
+        let k = left
             .iter()
-            .enumerate()
-            .map(|(k, &b)| (k, (lam[b] - lam[a].conj()).norm()))
-            .min_by(|x, y| x.1.total_cmp(&y.1))
+            .position(|&b| dist(b) <= tie && !is_degenerate(omega2[a], omega2[b]))
+            .or_else(|| left.iter().position(|&b| dist(b) <= tie))
             .expect("non-empty");
         let b = left.remove(k);
         out.push((a.min(b), a.max(b)));
