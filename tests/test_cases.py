@@ -93,7 +93,8 @@ def quick(d: dict[str, Any]) -> dict[str, Any]:
     d = copy.deepcopy(d)
     d.pop("expected", None)
     shell = d.get("geometry", {}).get("kind") in ("cylinder", "cone")
-    d["mesh"] = {"nx": 6, "ny": 2 if shell else 4}
+    ring = shell and d.get("shell", {}).get("circumferential_model", "harmonic").startswith("harmonic")
+    d["mesh"] = {"nx": 6} if ring else {"nx": 6, "ny": 2 if shell else 4}
     d.setdefault("modes", {})["count"] = 8
     sweep = d.get("sweep") or {}
     for k, v in list(sweep.items()):
@@ -170,7 +171,7 @@ def test_aliased_strip_is_checked_around_the_circumference() -> None:
         "geometry": {"kind": "cone", "length": 0.3, "radius": 0.15, "semi_vertex_deg": 60.0},
         "boundary": {"x0": "clamped", "x1": "simply_supported"},
         "aero": {},
-        "shell": {"n": 2},
+        "shell": {"n": 2, "circumferential_model": "symmetric_strip"},
     }
     p = ae.run_case(ae.Case.from_dict(d))[0]
     assert [(h["nx"], h["ny"]) for h in p["mesh_history"]] == [(20, 4), (30, 6), (45, 10)]

@@ -31,7 +31,8 @@ def test_kinds_and_case_tables(g: ae.Geometry) -> None:
 @pytest.mark.parametrize("g", ALL, ids=lambda g: g.kind)
 def test_every_geometry_meshes(g: ae.Geometry, plate_laminate: ae.Laminate) -> None:
     n = 4 if g.is_revolution else None
-    model = ae.Model(g, plate_laminate, ae.BoundaryConditions("clamped"), nx=3, ny=3, n=n)
+    ny = None if g.is_revolution else 3  # a shell's default model is a ring: one element around
+    model = ae.Model(g, plate_laminate, ae.BoundaryConditions("clamped"), nx=3, ny=ny, n=n)
     assert model.geometry == g
     assert model.dofs > 0
     assert model.node_positions().shape == (model.nodes, 3)
@@ -40,7 +41,8 @@ def test_every_geometry_meshes(g: ae.Geometry, plate_laminate: ae.Laminate) -> N
 
 def test_cylinder_nodes_on_the_surface(plate_laminate: ae.Laminate) -> None:
     r = 0.5
-    model = ae.Model(ae.Cylinder(2.0, r), plate_laminate, ae.BoundaryConditions("simply_supported"), nx=4, ny=3, n=3)
+    model = ae.Model(ae.Cylinder(2.0, r), plate_laminate, ae.BoundaryConditions("simply_supported"), nx=4, ny=3, n=3,
+                     circumferential_model="symmetric_strip")
     p = model.node_positions()
     np.testing.assert_allclose(np.hypot(p[:, 1], p[:, 2]), r, rtol=1e-12)
     a = model.node_coordinates()
@@ -61,12 +63,12 @@ def test_cyclic_and_full_circumferential_models(plate_laminate: ae.Laminate) -> 
     cyc = ae.Model(g, plate_laminate, bc, nx=4, ny=4, n=3, circumferential_model="cyclic_strip")
     assert cyc.native.periodic
     assert cyc.node_coordinates()[:, 1].max() < 2 * math.pi / 3
-    sym = ae.Model(g, plate_laminate, bc, nx=4, ny=4, n=3)
+    sym = ae.Model(g, plate_laminate, bc, nx=4, ny=4, n=3, circumferential_model="symmetric_strip")
     assert not sym.native.periodic
     # an isotropic wall on an even ny: the quarter wave, half the elements
     assert sym.quarter_strip and sym.mesh_size == (4, 2)
     assert sym.node_coordinates()[:, 1].max() == pytest.approx(math.pi / 6)
-    odd = ae.Model(g, plate_laminate, bc, nx=4, ny=3, n=3)
+    odd = ae.Model(g, plate_laminate, bc, nx=4, ny=3, n=3, circumferential_model="symmetric_strip")
     assert not odd.quarter_strip and odd.mesh_size == (4, 3)
     assert not cyc.quarter_strip
 

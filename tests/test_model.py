@@ -87,7 +87,7 @@ def test_cylinder_strips_agree(plate_laminate: ae.Laminate) -> None:
     """The cyclic strip carries cos nθ and its rotation sin nθ at the symmetric strip's frequency."""
     g = ae.Cylinder(2.0, 0.5)
     bc = ae.BoundaryConditions("clamped")
-    sym = ae.Model(g, plate_laminate, bc, nx=6, ny=2, n=3)
+    sym = ae.Model(g, plate_laminate, bc, nx=6, ny=2, n=3, circumferential_model="symmetric_strip")
     f1, _ = sym.modes(2)
     cyc = ae.Model(g, plate_laminate, bc, nx=6, ny=4, n=3, circumferential_model="cyclic_strip")
     f2, _ = cyc.modes(3)
@@ -101,11 +101,11 @@ def test_free_axial_translation_is_a_zero_mode(plate_laminate: ae.Laminate) -> N
     strip (odd ny); an isotropic wall on an even ny is solved as the quarter wave, whose
     antisymmetry edge holds u, so it has no such mode and the same lowest n-wave mode."""
     g, bc = ae.Cylinder(2.0, 0.5), ae.BoundaryConditions("simply_supported")
-    m = ae.Model(g, plate_laminate, bc, nx=6, ny=3, n=3)
+    m = ae.Model(g, plate_laminate, bc, nx=6, ny=3, n=3, circumferential_model="symmetric_strip")
     f, phi = m.modes(3)
     assert f[0] < 1e-6 * f[1]
     assert m.native.w_fraction(phi[:, 0]) < 1e-6 < m.native.w_fraction(phi[:, 1])
-    quarter = ae.Model(g, plate_laminate, bc, nx=6, ny=2, n=3)
+    quarter = ae.Model(g, plate_laminate, bc, nx=6, ny=2, n=3, circumferential_model="symmetric_strip")
     fq, _ = quarter.modes(2)
     assert fq[0] > 1e-3 * fq[1]
 

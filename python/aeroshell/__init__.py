@@ -29,13 +29,14 @@ from .geometry import (
     SphericalPanel,
 )
 from .laminate import Laminate, Material, Ply, parse_layup
-from .model import Matrices, Model
+from .model import CircumferentialModel, Matrices, Model
 
 __all__ = [
     "AeroshellError",
     "BoundaryConditions",
     "Case",
     "CaseLike",
+    "CircumferentialModel",
     "Coalescence",
     "Cone",
     "ConvergenceError",

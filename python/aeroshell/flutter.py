@@ -127,7 +127,11 @@ class FlutterResult:
     ``beta_star_cr`` = β a³/(E2 h³), ``omega_star_cr`` = ω a² √(ρh/(E2 h³)).
     ``circumferential_purity``: on a strip exact for its wall (cyclic, or symmetric
     without bending–twisting coupling), the least share of harmonic n among the modes up
-    to β_cr's pair; below 0.99999 the strip's θ mesh is too coarse (raise ``ny``).
+    to β_cr's pair; below 0.99999 the strip's θ mesh is too coarse (raise ``ny``). None on
+    a ring, whose harmonic is exact. On a ring of both families (``harmonic_pair``, and
+    ``harmonic`` on an angle-ply wall) every natural frequency comes twice, a mode and its
+    rotation; an angle-ply pair is complex from β = 0⁺ (a travelling wave: ``beta_cr`` =
+    ``beta_g``, said in ``warnings``).
     """
 
     beta_cr: float | None

@@ -20,9 +20,15 @@ from .flutter import FlutterResult
 from .geometry import BoundaryConditions, Geometry, geometry_from_native
 from .laminate import Laminate
 
-__all__ = ["Case", "CaseLike", "Matrices", "Model"]
+__all__ = ["Case", "CaseLike", "CircumferentialModel", "Matrices", "Model"]
 
-CircumferentialModel = Literal["symmetric_strip", "cyclic_strip", "full"]
+CircumferentialModel = Literal[
+    "harmonic", "harmonic_standing", "harmonic_pair", "symmetric_strip", "cyclic_strip", "full"
+]
+"""The core's circumferential models, in its order (``_native.circumferential_models()``,
+which a test holds this list to): the ring models ``harmonic`` (default),
+``harmonic_standing``, ``harmonic_pair``; the strips ``symmetric_strip``, ``cyclic_strip``;
+the whole circumference ``full``. See :class:`Model`."""
 
 
 #: The core's defaults of the flutter search and the mesh study (read from Rust, not
@@ -145,9 +151,25 @@ class Case:
 class Model:
     """A structure: ``geometry`` made of ``laminate``, held by ``boundary``, meshed with
     ``nx`` × ``ny`` elements (``None``: converged defaults). Cylinders and cones need ``n``,
-    the circumferential wave number, and a ``circumferential_model``:
-    ``"symmetric_strip"`` (the seed's; exact for walls without bending–twisting coupling),
-    ``"cyclic_strip"`` (exact for any laminate) or ``"full"`` (the whole circumference).
+    the circumferential wave number, and take a ``circumferential_model``:
+
+    - ``"harmonic"`` (default): the exact single harmonic n by ring elements along the
+      generator (``nx`` of them, default 20; ``ny`` absent or 1). On a mirror-symmetric
+      wall (no A16, A26, B16, B26, D16, D26) one standing family, u, w ∝ cos nθ and
+      v ∝ sin nθ, exact in flow along the generator, the only flow it takes (flow at an
+      angle raises :class:`~aeroshell.InputError` naming ``"harmonic_pair"``); on any other
+      wall both families, as ``"harmonic_pair"``.
+    - ``"harmonic_standing"``: always the one standing family, the cos–sin coupling of an
+      angle-ply wall dropped (the seed's standing-wave assumption); flow along the
+      generator only.
+    - ``"harmonic_pair"``: both families, u, v, w each a(s) cos nθ + b(s) sin nθ: exact for
+      any wall and flow angle. Every natural frequency comes twice (a mode and its
+      rotation by π/2n); on an angle-ply wall the pair is helical, in flow a travelling
+      wave complex at every β > 0.
+    - ``"symmetric_strip"``: a surface mesh of the strip π/n wide with symmetry edges (the
+      seed's; exact for mirror-symmetric walls in flow along the generator);
+      ``"cyclic_strip"``: one full wave 2π/n with periodic edges (exact for any laminate);
+      ``"full"``: the whole circumference (no ``n``).
 
     A model pickles as its inputs and is rebuilt on unpickling.
     """
@@ -160,7 +182,7 @@ class Model:
         nx: int | None = None,
         ny: int | None = None,
         n: int | None = None,
-        circumferential_model: CircumferentialModel = "symmetric_strip",
+        circumferential_model: CircumferentialModel = "harmonic",
         quadrature: int | None = None,
     ) -> None:
         boundary = BoundaryConditions() if boundary is None else boundary
@@ -233,6 +255,18 @@ class Model:
     def mesh_size(self) -> tuple[int, int]:
         """Elements (nx, ny) used (on a quarter-wave strip, half the ny asked for)."""
         return self._model.mesh_size
+
+    @property
+    def ring_waves(self) -> int | None:
+        """n of a ring model (``harmonic``, ``harmonic_standing``, ``harmonic_pair``: one
+        element row along the generator, the harmonic exact around it); None otherwise."""
+        return self._model.ring_waves
+
+    @property
+    def standing_ring(self) -> bool:
+        """True for a ring of one standing family (u, w ∝ cos nθ, v ∝ sin nθ):
+        ``harmonic_standing``, and ``harmonic`` on a mirror-symmetric wall."""
+        return self._model.standing_ring
 
     @property
     def quarter_strip(self) -> bool:
@@ -328,6 +362,15 @@ class Model:
 
     def nodal_displacements(self, vector: ArrayLike) -> NDArray[np.float64]:
         """(u, v, w) at every node of a free-DOF vector (nodes × 3; the real part of a
-        complex vector)."""
+        complex vector). On a ring these are the nodes on the parallel θ = 0; see
+        :meth:`displacements_at`."""
         v = np.ascontiguousarray(np.real(np.asarray(vector)), dtype=np.float64)
         return self._model.nodal_displacements(v)
+
+    def displacements_at(self, vector: ArrayLike, theta: float) -> NDArray[np.float64]:
+        """(u, v, w) of a free-DOF vector on the parallel θ (radians) at every node
+        (nodes × 3; the real part of a complex vector): on a ring, each field's
+        a(s) cos nθ + b(s) sin nθ at its generator nodes (θ from 0 to 2π maps it around
+        the whole circumference); on a surface mesh the nodal values, θ ignored."""
+        v = np.ascontiguousarray(np.real(np.asarray(vector)), dtype=np.float64)
+        return self._model.displacements_at(v, float(theta))

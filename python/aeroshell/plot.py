@@ -10,7 +10,7 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -140,19 +140,41 @@ def _value(p: dict[str, Any], y: str) -> float | None:
     return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else None
 
 
+def _ring_surface(
+    model: Model, vector: ArrayLike, n: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """A ring's generator nodes on 8 parallels per wave (at least 48, as the CLI's VTU):
+    positions, (α1, α2) and w, each parallels × nodes. The nodes lie on the parallel
+    θ = 0, (x, 0, r); the parallel θ is (x, r sin θ, r cos θ)."""
+    stations = max(8 * n, 48)
+    theta = 2.0 * np.pi * np.arange(stations) / stations
+    s = model.node_coordinates()[:, 0]
+    at0 = model.node_positions()
+    x, r = at0[:, 0], at0[:, 2]
+    w = np.array([model.displacements_at(vector, t)[:, 2] for t in theta])
+    sin, cos = np.sin(theta)[:, None], np.cos(theta)[:, None]
+    pos = np.stack(np.broadcast_arrays(x[None, :], r[None, :] * sin, r[None, :] * cos), axis=-1)
+    coords = np.stack(np.broadcast_arrays(s[None, :], theta[:, None]), axis=-1)
+    return pos, coords, w
+
+
 def mode_shape(model: Model, vector: ArrayLike, ax: Axes | None = None, levels: int = 21) -> Axes:
     """The normal displacement w of a free-DOF vector (a natural mode ``shapes[:, k]`` or a
-    complex flutter mode, whose real part is drawn) on the real geometry.
+    complex flutter mode, whose real part is drawn) on the real geometry; a ring's around
+    the whole circumference (:meth:`~aeroshell.Model.displacements_at`).
 
     Flat structures get a filled contour in the plane. Curved ones are drawn as a 3-D
     surface coloured by w, or, when a 2-D ``ax`` is given, as a contour over the surface
     coordinates (α1, α2)."""
     native = model.native
-    w = model.nodal_displacements(vector)[:, 2]
     rows, cols = native.grid_shape
-    pos = model.node_positions().reshape(rows, cols, 3)
-    coords = model.node_coordinates().reshape(rows, cols, 2)
-    wg = w.reshape(rows, cols)
+    if model.ring_waves is not None:
+        pos, coords, wg = _ring_surface(model, vector, model.ring_waves)
+    else:
+        w = model.nodal_displacements(vector)[:, 2]
+        pos = model.node_positions().reshape(rows, cols, 3)
+        coords = model.node_coordinates().reshape(rows, cols, 2)
+        wg = w.reshape(rows, cols)
     if native.periodic:  # close the circumference
         pos = np.concatenate([pos, pos[:1]], axis=0)
         coords = np.concatenate([coords, coords[:1]], axis=0)

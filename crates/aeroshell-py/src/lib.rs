@@ -67,6 +67,17 @@ mod _native {
         })?)
     }
 
+    /// The circumferential models' case-file names, in the order the docs list them
+    /// (`aeroshell::CircumferentialModel::ALL`): the `Literal` of the Python package is
+    /// checked against it.
+    #[pyfunction]
+    fn circumferential_models() -> Vec<&'static str> {
+        aeroshell::CircumferentialModel::ALL
+            .iter()
+            .map(|m| m.name())
+            .collect()
+    }
+
     /// The defaults of the flutter search (`aeroshell::flutter::FlutterOptions`) and the
     /// mesh study (`aeroshell::study::StudyOptions`), for the Python package to read
     /// rather than retype: `structural_damping_g` (undamped flow; 0 with damping),

@@ -73,9 +73,10 @@ impl PyModel {
 #[pymethods]
 impl PyModel {
     /// Meshes `geometry`, applies `boundary`, assembles K and M. `n` (circumferential
-    /// waves) is required for cylinders and cones.
+    /// waves) is required for cylinders and cones; `circumferential_model` is a name of
+    /// `CircumferentialModel::ALL` (default the ring, `harmonic`).
     #[new]
-    #[pyo3(signature = (geometry, laminate, boundary, nx = None, ny = None, n = None, circumferential_model = "symmetric_strip", quadrature = None))]
+    #[pyo3(signature = (geometry, laminate, boundary, nx = None, ny = None, n = None, circumferential_model = "harmonic", quadrature = None))]
     fn new(
         py: Python<'_>,
         geometry: PyGeometry,
@@ -173,6 +174,17 @@ impl PyModel {
     #[getter]
     fn quarter_strip(&self) -> bool {
         self.0.is_quarter_strip()
+    }
+    /// n of a ring model (one element row along the generator, the harmonic exact
+    /// around it); None on a surface mesh.
+    #[getter]
+    fn ring_waves(&self) -> Option<usize> {
+        self.0.ring_waves()
+    }
+    /// True for a ring of one standing family (u, w ∝ cos nθ, v ∝ sin nθ).
+    #[getter]
+    fn standing_ring(&self) -> bool {
+        self.0.is_standing_ring()
     }
 
     /// The lowest `count` natural modes: circular frequencies (rad/s, ascending) and
@@ -283,6 +295,22 @@ impl PyModel {
         let q = vector.as_array().to_vec();
         self.check_vector(&q)?;
         let d = run(py, || Ok::<_, Error>(self.0.nodal_displacements(&q)))?;
+        Ok(Array2::from_shape_fn((d.len(), 3), |(p, k)| d[p][k]).into_pyarray(py))
+    }
+
+    /// Nodal (u, v, w) of a free-DOF vector on the parallel θ (radians): on a ring, each
+    /// field's a(s) cos nθ + b(s) sin nθ at its generator nodes; on a surface mesh the
+    /// nodal values (θ ignored). nodes × 3.
+    fn displacements_at<'py>(
+        &self,
+        py: Python<'py>,
+        vector: PyReadonlyArray1<'py, f64>,
+        theta: f64,
+    ) -> PyResultA<Bound<'py, PyArray2<f64>>> {
+        let q = vector.as_array().to_vec();
+        self.check_vector(&q)?;
+        aeroshell::error::finite("theta", theta)?;
+        let d = run(py, || Ok::<_, Error>(self.0.displacements_at(&q, theta)))?;
         Ok(Array2::from_shape_fn((d.len(), 3), |(p, k)| d[p][k]).into_pyarray(py))
     }
 
