@@ -20,10 +20,26 @@ Each code is refined (mesh or Ritz terms) until its value is within 0.5 % of the
 ("equal accuracy"); the table gives value, error, DOFs and wall time of every refinement
 tried and marks the first that is within 0.5 %.
 
+The default path (issue 20, target 1), on case (b): ``panels`` at m = n = 12 with its
+lowest 60 modes, against what a user runs with every default on (the default mesh with
+its mesh check and the mode-count loop) on ``clamped_square_plate.toml`` (the same plate,
+ρ = 2.588e-4 as in the Rust tests; λ does not depend on ρ with μ = 0):
+``aeroshell.run_case(case)`` and the CLI ``target/release/sweep case --out DIR
+--threads 2 --quiet`` (built first with ``cargo build --release --bin sweep``). Each is
+timed ``--repeats`` times (default 5; ``panels``: build + search); the table gives the
+median, λ_cr and λ_g with their errors against 851.15, whether aeroshell's answer is
+certified (``mesh_converged`` and ``mode_count_converged``), the ratio
+panels(12/60) / aeroshell and the load average. ``panels`` is run twice: with the common
+search, which at m = n = 12 on 60 modes stops at a nearly double pair of higher Ritz
+modes (25–26, λ ≈ 355), and with the search on the lowest 1/3 of the modes, which finds
+the coalescence of modes 1–2. It follows the tables of a full run; ``--default-path``
+runs it alone.
+
 Usage:
 
-    python benches/compare/peers.py            # creates benches/compare/.venv-peers once
-    python benches/compare/peers.py --no-venv  # use the current interpreter's packages
+    python benches/compare/peers.py                 # creates benches/compare/.venv-peers once
+    python benches/compare/peers.py --no-venv       # use the current interpreter's packages
+    python benches/compare/peers.py --default-path  # only the default-path timing (case b)
 
 The script re-runs itself inside ``benches/compare/.venv-peers`` (``python -m venv`` +
 ``pip install panels pyfe3d`` once, this repository's aeroshell whenever its sources changed); if an install fails the
@@ -34,9 +50,13 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import json
 import os
+import shutil
+import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -117,15 +137,15 @@ def ensure_venv() -> Path | None:
 
 
 # -- the common search on reduced modal matrices -----------------------------------------
-def modal_search(omega2, kbar, tol: float = 1e-6):
-    """First β at which two of the lowest 2/3 branches of eig(Ω² + β K̄) coalesce.
-    March in steps of β_max/256 (β_max = 4 max ω²/‖K̄‖₂) and bisect. The sign of K̄
-    (flow direction) does not matter."""
+def modal_search(omega2, kbar, tol: float = 1e-6, trusted_fraction: float = 2 / 3):
+    """First β at which two of the lowest 2/3 (``trusted_fraction``) branches of
+    eig(Ω² + β K̄) coalesce. March in steps of β_max/256 (β_max = 4 max ω²/‖K̄‖₂) and
+    bisect. The sign of K̄ (flow direction) does not matter."""
     import numpy as np
     import scipy.linalg
 
     n = len(omega2)
-    trusted = int(np.ceil(2 * n / 3))
+    trusted = int(np.ceil(trusted_fraction * n))
     w2t = omega2[trusted - 1]
     a0 = np.diag(omega2)
 
@@ -198,7 +218,9 @@ def run_aeroshell(case: dict, levels, modes: int | None = None):
 
 
 # -- panels ----------------------------------------------------------------------------
-def run_panels(case: dict, levels, nmodes: int = 30):
+def panels_reduced(case: dict, mn: int, nmodes: int):
+    """``panels``' Ritz plate with m = n = ``mn`` terms: (DOFs, ω² and K̄ = Φᵀ KA Φ of
+    its lowest ``nmodes`` modes)."""
     import numpy as np
     from panels.shell import Shell
 
@@ -209,28 +231,49 @@ def run_panels(case: dict, levels, nmodes: int = 30):
         b = BORON
         laminaprop = (b["e1"], b["e2"], b["nu12"], b["g12"], b["g12"], b["g12"])
         stack, plyt, rho = STACK, H / len(STACK), b["rho"]
+    s = Shell(a=A, b=A, m=mn, n=mn, stack=stack, plyt=plyt, laminaprop=laminaprop, rho=rho, model="plate_clpt_donnell")
+    # u, v, w values removed on every edge (the default); clamped also removes w's slope.
+    slope = 0 if case["bc"] == "clamped" else 1
+    for e in ("x1", "x2", "y1", "y2"):
+        setattr(s, f"{e}w", 0)
+        setattr(s, f"{e}wr", slope)
+    s.beta = 1.0
+    s.flow = "x"
+    kc = s.calc_kC(silent=True)
+    km = s.calc_kM(silent=True)
+    ka = s.calc_kA(silent=True)
+    kc, km, ka = kc.tocsr(), km.tocsr(), ka.tocsr()
+    # Null rows (removed terms) out.
+    keep = np.flatnonzero(np.abs(kc).sum(axis=1).A1 > 0)
+    kc, km, ka = kc[keep][:, keep], km[keep][:, keep], ka[keep][:, keep]
+    w2, phi = lowest_modes(kc, km, min(nmodes, len(keep)))
+    kbar = phi.T @ (ka @ phi)
+    return len(keep), w2, kbar
+
+
+def run_panels(case: dict, levels, nmodes: int = 30, trusted_fraction: float = 2 / 3):
     for mn in levels:
         t = time.perf_counter()
-        s = Shell(a=A, b=A, m=mn, n=mn, stack=stack, plyt=plyt, laminaprop=laminaprop, rho=rho, model="plate_clpt_donnell")
-        # u, v, w values removed on every edge (the default); clamped also removes w's slope.
-        slope = 0 if case["bc"] == "clamped" else 1
-        for e in ("x1", "x2", "y1", "y2"):
-            setattr(s, f"{e}w", 0)
-            setattr(s, f"{e}wr", slope)
-        s.beta = 1.0
-        s.flow = "x"
-        kc = s.calc_kC(silent=True)
-        km = s.calc_kM(silent=True)
-        ka = s.calc_kA(silent=True)
-        kc, km, ka = kc.tocsr(), km.tocsr(), ka.tocsr()
-        # Null rows (removed terms) out.
-        keep = np.flatnonzero(np.abs(kc).sum(axis=1).A1 > 0)
-        kc, km, ka = kc[keep][:, keep], km[keep][:, keep], ka[keep][:, keep]
-        w2, phi = lowest_modes(kc, km, min(nmodes, len(keep)))
-        kbar = phi.T @ (ka @ phi)
-        beta = modal_search(w2, kbar)
+        dofs, w2, kbar = panels_reduced(case, mn, nmodes)
+        beta = modal_search(w2, kbar, trusted_fraction=trusted_fraction)
         dt = time.perf_counter() - t
-        yield f"m=n={mn}", len(keep), nondim(case, beta), dt
+        yield f"m=n={mn}", dofs, nondim(case, beta), dt
+
+
+def coalescing_pair(omega2, kbar, beta: float):
+    """The two modes (1-based) that dominate the complex eigenvector just past ``beta``,
+    with their ω* = ω a² √(ρh/D) (isotropic case b): which pair the search stopped at."""
+    import numpy as np
+    import scipy.linalg
+
+    lam, vec = scipy.linalg.eig(np.diag(omega2) + beta * (1 + 1e-5) * kbar)
+    cplx = np.flatnonzero(np.abs(lam.imag) > 1e-7 * np.max(np.abs(lam)))
+    if len(cplx) == 0:
+        return None
+    j = cplx[np.argmin(lam[cplx].real)]
+    top = sorted(int(i) for i in np.argsort(np.abs(vec[:, j]))[::-1][:2])
+    scale = A**2 * np.sqrt(RHO_ISO * H / d_iso())
+    return [(i + 1, float(np.sqrt(omega2[i]) * scale)) for i in top]
 
 
 # -- pyfe3d ----------------------------------------------------------------------------
@@ -307,6 +350,170 @@ def run_pyfe3d(case: dict, levels, nmodes: int = 30):
         yield f"{ne}x{ne} Quad4", int(free.sum()), nondim(case, beta), dt
 
 
+# -- the default path: panels 12/60 against run_case and the sweep CLI --------------------
+PLATE_CASE = HERE / "clamped_square_plate.toml"  # case (b) as a case file, every default on
+SWEEP_BIN = REPO / "target" / "release" / "sweep"
+
+
+def load() -> str:
+    try:
+        return "load average " + ", ".join(f"{x:.2f}" for x in os.getloadavg())
+    except OSError:  # pragma: no cover - not on every platform
+        return "load average ?"
+
+
+def build_sweep() -> str | None:
+    """``cargo build --release --bin sweep`` (a no-op when up to date): None when the
+    binary is current, else the reason (a binary left from an earlier build is then used)."""
+    try:
+        r = subprocess.run(["cargo", "build", "--release", "--bin", "sweep"], cwd=REPO, capture_output=True, text=True)
+    except OSError as e:
+        return f"cargo not run ({e})"
+    if r.returncode != 0:
+        tail = (r.stderr or r.stdout).strip().splitlines()[-3:]
+        return "cargo build failed: " + " / ".join(tail)
+    return None
+
+
+def certified(point: dict) -> bool:
+    return point.get("mesh_converged") is True and point.get("mode_count_converged") is True
+
+
+def time_panels_12_60(repeats: int, trusted_fraction: float = 2 / 3):
+    """``panels`` at m = n = 12 with 60 modes on case (b): (times, DOFs, λ_cr)."""
+    case = CASES["b"]
+    times, dofs, value = [], None, None
+    for _ in range(repeats):
+        for _label, dofs, value, dt in run_panels(case, [12], nmodes=60, trusted_fraction=trusted_fraction):
+            times.append(dt)
+    return times, dofs, value
+
+
+def time_run_case(repeats: int):
+    """``aeroshell.run_case(case file)``, every default (threads=1): (times, point)."""
+    import aeroshell as ae
+
+    times, point = [], None
+    for _ in range(repeats):
+        t = time.perf_counter()
+        r = ae.run_case(str(PLATE_CASE))
+        times.append(time.perf_counter() - t)
+        point = r.points[0]
+    return times, point
+
+
+def time_sweep_cli(repeats: int, threads: int = 2):
+    """``sweep CASE --out DIR --threads 2 --quiet``, a fresh DIR each run (process start,
+    results.json and the default SVG plots included): (times, point)."""
+    times, point = [], None
+    for _ in range(repeats):
+        out = Path(tempfile.mkdtemp(prefix="peers-sweep-"))
+        try:
+            cmd = [str(SWEEP_BIN), str(PLATE_CASE), "--out", str(out), "--threads", str(threads), "--quiet"]
+            t = time.perf_counter()
+            r = subprocess.run(cmd, capture_output=True, text=True)
+            dt = time.perf_counter() - t
+            if r.returncode != 0:
+                tail = (r.stderr or r.stdout).strip().splitlines()[-3:]
+                raise RuntimeError(f"sweep exited {r.returncode}: {' / '.join(tail)}")
+            times.append(dt)
+            point = json.loads((out / "results.json").read_text())["points"][0]
+        finally:
+            shutil.rmtree(out, ignore_errors=True)
+    return times, point
+
+
+def default_path(repeats: int, available: dict) -> None:
+    """The table of issue 20, target 1 (see the module's docstring). ``panels`` is timed
+    with the common search (first coalescence among the lowest 2/3 = 40 of the 60 modes)
+    and, because at m = n = 12 that one stops at a nearly double pair of higher modes of
+    the Ritz basis (modes 25–26, ω* ≈ 469; the pair is split at m = n = 10 and 14 and lies
+    outside the 20 trusted modes of a 30-mode basis), also with the search restricted to
+    the lowest 1/3 = 20 modes, which finds the coalescence of modes 1–2."""
+    ref = CASES["b"]["ref"]
+    print(f"\nDefault path, {CASES['b']['title']}: reference λ_cr = {ref}; wall time = median of {repeats} runs")
+    print(f"before: {load()}", flush=True)
+
+    def err(v):
+        return "—" if v is None else f"{100 * (v - ref) / ref:+.3f} %"
+
+    def val(v):
+        return "—" if v is None else f"{v:.2f}"
+
+    def fail(e):
+        return f"failed: {type(e).__name__}: {e}"
+
+    rows = []  # dicts: code, path, dofs, lam, lam_g, cert, times, note
+    peers_t = {}  # panels' medians, by the search
+    if available.get("panels") is None:
+        for frac, what in ((2 / 3, "common search, lowest 2/3 = 40"), (1 / 3, "search on the lowest 1/3 = 20")):
+            path = f"m=n=12, lowest 60 modes, {what} (build + search)"
+            try:
+                times, dofs, lam = time_panels_12_60(repeats, frac)
+                note = ""
+                try:  # untimed: which pair the search stopped at
+                    _, w2, kbar = panels_reduced(CASES["b"], 12, 60)
+                    beta = None if lam is None else lam * d_iso() / A**3
+                    pair = None if beta is None else coalescing_pair(w2, kbar, beta)
+                    if pair:
+                        note = "modes " + " & ".join(f"{i} (ω* {w:.2f})" for i, w in pair)
+                except Exception as e:  # noqa: BLE001
+                    note = f"pair not found: {type(e).__name__}: {e}"
+                peers_t[frac] = statistics.median(times)
+                rows.append(dict(code="panels", path=path, dofs=dofs, lam=lam, lam_g=None, cert="—", times=times, note=note))
+            except Exception as e:  # noqa: BLE001
+                rows.append(dict(code="panels", path=path, note=fail(e)))
+    else:
+        rows.append(dict(code="panels", path="m=n=12, 60 modes", note=f"cannot run: {available['panels']}"))
+
+    def aeroshell_row(path, pt, times):
+        dofs = f"{pt.get('dofs')} ({pt.get('mesh_nx')}x{pt.get('mesh_ny')}, {pt.get('modes_used')} modes)"
+        return dict(code="aeroshell", path=path, dofs=dofs, lam=pt.get("lambda_cr"), lam_g=pt.get("lambda_g"),
+                    cert="yes" if certified(pt) else "NO", times=times, note=f"status {pt.get('status')}")
+
+    path = f"run_case({PLATE_CASE.name}), threads=1 (its default)"
+    if available.get("aeroshell") is None:
+        try:
+            times, pt = time_run_case(repeats)
+            rows.append(aeroshell_row(path, pt, times))
+        except Exception as e:  # noqa: BLE001
+            rows.append(dict(code="aeroshell", path=path, note=fail(e)))
+    else:
+        rows.append(dict(code="aeroshell", path=path, note=f"cannot run: {available['aeroshell']}"))
+    why = build_sweep()
+    if why is not None:
+        print(f"note: {why}; {'using the existing ' + str(SWEEP_BIN) if SWEEP_BIN.exists() else 'no sweep binary'}")
+    path = f"sweep {PLATE_CASE.name} --out DIR --threads 2 --quiet"
+    if SWEEP_BIN.exists():
+        try:
+            times, pt = time_sweep_cli(repeats)
+            rows.append(aeroshell_row(path, pt, times))
+        except Exception as e:  # noqa: BLE001
+            rows.append(dict(code="aeroshell", path=path, note=fail(e)))
+    else:
+        rows.append(dict(code="aeroshell", path=path, note=f"cannot run: {SWEEP_BIN} missing"))
+    print(f"after: {load()}")
+    print("| code | path | DOFs | λ_cr | error | λ_g | error | certified | wall s (median) | runs s | |")
+    print("|---|---|---|---:|---:|---:|---:|---|---:|---|---|")
+    for r in rows:
+        if "times" not in r:
+            print(f"| {r['code']} | {r['path']} | | | | | | | | | {r['note']} |")
+            continue
+        runs = " ".join(f"{t:.3f}" for t in r["times"])
+        print(f"| {r['code']} | {r['path']} | {r['dofs']} | {val(r['lam'])} | {err(r['lam'])} | {val(r['lam_g'])} | "
+              f"{err(r['lam_g'])} | {r['cert']} | {statistics.median(r['times']):.3f} | {runs} | {r['note']} |")
+    print("\npanels(12/60) wall time ÷ aeroshell wall time (> 1: aeroshell faster; issue 20, target 1, asks ≥ 4×,"
+          " within 0.5 % and certified):")
+    print("| aeroshell path | ÷ panels, common search | ÷ panels, lowest-1/3 search |")
+    print("|---|---:|---:|")
+    for r in rows:
+        if r["code"] != "aeroshell" or "times" not in r:
+            continue
+        med = statistics.median(r["times"])
+        cols = ["—" if frac not in peers_t else f"{peers_t[frac] / med:.2f}×" for frac in (2 / 3, 1 / 3)]
+        print(f"| {r['path']} | {cols[0]} | {cols[1]} |")
+
+
 # -- driver ----------------------------------------------------------------------------
 def guarded(run, case, levels):
     """Runs each refinement on its own so that one failure (reported as a string value)
@@ -339,6 +546,9 @@ def main() -> int:
     p.add_argument("--no-venv", action="store_true", help="use the current interpreter")
     p.add_argument("--cases", default="abc")
     p.add_argument("--budget", type=float, default=90.0, help="seconds per code and case before giving up refining")
+    p.add_argument("--default-path", action="store_true",
+                   help="only the default-path timing on case (b): panels m=n=12/60 modes vs aeroshell.run_case and the sweep CLI")
+    p.add_argument("--repeats", type=int, default=5, help="runs per timing of the default path (the median is reported)")
     a = p.parse_args()
     if not a.no_venv and os.environ.get("AEROSHELL_PEERS_INNER") != "1":
         py = ensure_venv()
@@ -363,6 +573,9 @@ def main() -> int:
             print(f"  {name} {getattr(mod, '__version__', '?')}")
         else:
             print(f"  {name}: {available[name]}")
+    if a.default_path:
+        default_path(a.repeats, available)
+        return 0
     summary = []
     for key in a.cases:
         case = CASES[key]
@@ -406,6 +619,8 @@ def main() -> int:
         else:
             label, dofs, value, dt = hit
             print(f"| {key} | {name} | {label} | {dofs} | {value:.2f} | {dt:.3f} |")
+    if "b" in a.cases:
+        default_path(a.repeats, available)
     return 0
 
 
