@@ -5,7 +5,7 @@ use aeroshell_sweep::{Case, load_case, plan};
 use std::path::{Path, PathBuf};
 
 /// Each case file and the number of points its sweep expands to.
-const CASES: [(&str, usize); 28] = [
+const CASES: [(&str, usize); 29] = [
     ("table2_boron_clamped_0090_2s.toml", 1),
     ("table2_boron_clamped_0090.toml", 1),
     ("fig01_unidirectional_theta_ss.toml", 13),
@@ -16,6 +16,7 @@ const CASES: [(&str, usize); 28] = [
     ("fig05_0090_flutter_modes.toml", 4),
     ("fig06_cylinder_isotropic_nscan.toml", 22),
     ("fig07_cylinder_quasi_iso_nscan.toml", 22),
+    ("fig07_cylinder_quasi_iso_nscan_harmonic.toml", 22),
     ("fig08_cylinder_0pmtheta90_theta.toml", 10 * 25),
     ("fig09_cylinder_pmtheta2s_theta.toml", 10 * 25),
     ("fig10_cone_0pmtheta90_theta.toml", 10 * 13),
@@ -149,6 +150,30 @@ fn minimize_sweeps_end_with_n() {
                 Some("n"),
                 "{name}: n must be the last swept key"
             );
+        }
+    }
+}
+
+#[test]
+fn shells_use_the_model_cases_readme_gives() {
+    use aeroshell_sweep::case::CircumferentialModel::{Harmonic, HarmonicStanding, SymmetricStrip};
+    for (name, model) in [
+        ("fig06_cylinder_isotropic_nscan.toml", Harmonic),
+        ("fig07_cylinder_quasi_iso_nscan.toml", HarmonicStanding),
+        ("fig07_cylinder_quasi_iso_nscan_harmonic.toml", Harmonic),
+        ("fig08_cylinder_0pmtheta90_theta.toml", HarmonicStanding),
+        ("fig09_cylinder_pmtheta2s_theta.toml", SymmetricStrip),
+        ("fig10_cone_0pmtheta90_theta.toml", HarmonicStanding),
+        ("fig11_cone_pmtheta2s_theta.toml", HarmonicStanding),
+        ("fig12a_cylinder_theta20_nscan.toml", HarmonicStanding),
+        ("fig12b_cylinder_theta20_n14_mode.toml", HarmonicStanding),
+        ("table4_cone_isotropic_n4_7.toml", Harmonic),
+        ("fig13_cone_orthotropy.toml", Harmonic),
+    ] {
+        let case = load(name);
+        assert_eq!(case.shell.circumferential_model, Some(model), "{name}");
+        for p in plan(&case).expect("plans") {
+            assert_eq!(p.case.circumferential_model(), model, "{name}");
         }
     }
 }

@@ -4,10 +4,10 @@
 //! required-damping march (`required_damping::shell_required_damping`): 120 cones and
 //! cylinders ([0/90/0] T300 and aluminium walls, h = 1.5 mm, generator 0.3 m, small-end
 //! radius 0.15 m, semi-vertex angle 0–75°, n = 1, 2, 3, 5, 8, both ends simply supported
-//! or clamped), each on the default symmetric strip, at the survey's g. Asserts every β_g
-//! within 0.5 % of the reference or flagged (`Tally::add`). Where
-//! `shells::cone_survey_against_ritz` (core) validates the default strip and what the
-//! check takes, this validates the check end to end.
+//! or clamped), each on the default model (the ring, `harmonic`: one standing family on
+//! these mirror-symmetric walls), at the survey's g. Asserts every β_g within 0.5 % of the
+//! reference or flagged (`Tally::add`). Where `shells::cone_survey_against_ritz` (core)
+//! validates a model and what the check takes, this validates the check end to end.
 
 use super::{Tally, floats, reference, run};
 use aeroshell::flutter::FlutterOptions;
