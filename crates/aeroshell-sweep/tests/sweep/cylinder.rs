@@ -343,3 +343,56 @@ fn an_angle_ply_ring_shows_the_travelling_wave() {
     let (e, s) = (exact.beta_g.unwrap(), standing.beta_g.unwrap());
     assert!(e < 0.2 * s, "{e} vs {s}");
 }
+
+/// A fibre-angle sweep on the default ring with a modal damping ratio: at θ = 0 the
+/// [0/0/0/90]s wall is mirror-symmetric (one standing family, a coalescence), at θ = 45°
+/// the [0/±45/90]s wall carries the helical pair (a travelling wave from β = 0⁺); with
+/// ζ = 0.005 both report the damped boundary, which the travelling wave's damping lifts
+/// off β = 0.
+#[test]
+fn a_ring_theta_sweep_with_modal_damping() {
+    let src = r#"
+title = "graphite-epoxy [0/±θ/90]s cylinder, n = 12"
+[materials.ge]
+e1 = 20.0e6
+e2 = 1.4e6
+g12 = 0.8e6
+nu12 = 0.3
+rho = 0.148e-3
+[laminate]
+material = "ge"
+layup = "[0/±θ/90]s"
+thickness = 0.04
+[geometry]
+kind = "cylinder"
+length = 40.0
+radius = 20.0
+[boundary]
+edges = "simply_supported"
+[mesh]
+nx = 12
+[modes]
+damping_ratio = 0.005
+[aero]
+[shell]
+n = 12
+[sweep]
+theta_deg = [0, 45]
+"#;
+    let out = run_case(&Case::from_toml_str(src).unwrap(), &RunOptions::default()).unwrap();
+    let (cross, angle) = (&out.points[0], &out.points[1]);
+    for p in [cross, angle] {
+        assert_eq!(p.status, "ok");
+        assert_eq!(p.circumferential_model.as_deref(), Some("harmonic"));
+        assert_eq!(p.mesh_ny, 1);
+        let d = p.damped.as_ref().unwrap();
+        assert!(d.beta.is_some_and(|b| b.is_finite() && b > 0.0), "{p:?}");
+        assert_eq!(p.beta_cr, d.beta);
+    }
+    // One family at θ = 0: distinct frequencies; the pair at 45°: each twice.
+    let f = cross.frequencies_rad_s.as_ref().unwrap();
+    assert!(f[1] > f[0] * (1.0 + 1e-6));
+    let f = angle.frequencies_rad_s.as_ref().unwrap();
+    assert!((f[1] / f[0] - 1.0).abs() < 1e-9);
+    assert!(angle.undamped_beta_cr.unwrap() < 0.5 * cross.undamped_beta_cr.unwrap());
+}
