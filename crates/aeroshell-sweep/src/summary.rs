@@ -2,7 +2,7 @@
 //! β*_cr, β*_g, λ_cr, ω*_cr, the coalescing modes (starred when β_g did not converge in
 //! the mode count, marked ~ when the mesh check did not converge, ! when the point has
 //! warnings), λ of static divergence where any point has one, and the status; then the
-//! critical points.
+//! circumferential model of a shell's points and the critical points.
 
 use crate::results::RunOutput;
 use std::fmt::Write;
@@ -91,6 +91,21 @@ pub fn summary(out: &RunOutput) -> String {
         s += "div lambda: static divergence (a real ω² through zero), reported beside β_cr \
               and before it where smaller\n";
     }
+    // The model that gave the numbers (formulation.md): a case may solve `harmonic` as
+    // `harmonic_pair` (flow at an angle on a mirror-symmetric wall).
+    let mut models: Vec<&str> = Vec::new();
+    for m in out
+        .points
+        .iter()
+        .filter_map(|p| p.circumferential_model.as_deref())
+    {
+        if !models.contains(&m) {
+            models.push(m);
+        }
+    }
+    if !models.is_empty() {
+        let _ = writeln!(s, "circumferential model: {}", models.join(", "));
+    }
     for c in &out.critical {
         let at = if c.params.0.is_empty() {
             String::new()
@@ -121,4 +136,41 @@ pub fn summary(out: &RunOutput) -> String {
         );
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::record::tests::blank;
+
+    /// A shell's points name their circumferential model once each, in order; a plate's
+    /// none.
+    #[test]
+    fn names_the_circumferential_models() {
+        let out = |models: &[Option<&str>]| RunOutput {
+            case_json: serde_json::Value::Null,
+            points: models
+                .iter()
+                .enumerate()
+                .map(|(i, m)| {
+                    let mut r = blank(i, &[]);
+                    r.circumferential_model = m.map(String::from);
+                    r
+                })
+                .collect(),
+            critical: Vec::new(),
+            sweep_keys: Vec::new(),
+            details: Vec::new(),
+        };
+        let text = summary(&out(&[
+            Some("harmonic_pair"),
+            Some("harmonic"),
+            Some("harmonic_pair"),
+        ]));
+        assert!(
+            text.contains("circumferential model: harmonic_pair, harmonic\n"),
+            "{text}"
+        );
+        assert!(!summary(&out(&[None])).contains("circumferential model"));
+    }
 }
