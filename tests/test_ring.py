@@ -157,3 +157,19 @@ def test_ring_mode_shape_plot() -> None:
     fig, ax2 = plt.subplots()
     assert plot.mode_shape(m, phi[:, 0], ax=ax2) is ax2
     plt.close("all")
+
+
+def test_the_mesh_study_of_a_ring_refines_the_generator_only() -> None:
+    """Model.flutter(converge=True) and the case runner: nx refined, ny stays 1, the same
+    history (the Rust test `cylinder::a_ring_mesh_check_refines_along_the_generator_only`)."""
+    d = cylinder_case({"n": 12})
+    del d["mesh"]
+    case = ae.Case.from_dict(d)
+    r = case.model().flutter(**case.flutter_kwargs())
+    assert r.mesh_history is not None and len(r.mesh_history) >= 2
+    assert [s.ny for s in r.mesh_history] == [1] * len(r.mesh_history)
+    assert [s.nx for s in r.mesh_history][:2] == [20, 30]
+    p = ae.run_case(case)[0]
+    assert [(h["nx"], h["ny"], h["beta_g"]) for h in p["mesh_history"]] == [
+        (s.nx, s.ny, s.beta_g) for s in r.mesh_history
+    ]
