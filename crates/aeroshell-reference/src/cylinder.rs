@@ -79,6 +79,57 @@ fn frequencies_theory(
     w
 }
 
+/// The axial resultant N_x (negative: compression) at which the (m, n) mode of the simply
+/// supported (S2) cylinder buckles under the uniform membrane state N_x: the Sanders–Koiter
+/// stiffness of the (U, V, W) amplitudes above plus Donnell's geometric stiffness of
+/// β1 = −w_x, N_x k² on W (the same πRL/2 factor), so N_x = −S/k² with S the stiffness on W
+/// once U and V are condensed out. (A16 … D26 ignored, as above.)
+pub fn cylinder_ss_axial_buckling(
+    wall: &Wall,
+    length: f64,
+    radius: f64,
+    m: usize,
+    n: usize,
+) -> f64 {
+    assert!(m >= 1 && n >= 1, "m, n >= 1 required");
+    let k = m as f64 * std::f64::consts::PI / length;
+    let g = strain_map(k, radius, n as f64, false);
+    let c = wall.abd6_specially_orthotropic();
+    let mut kk = Matrix3::<f64>::zeros();
+    for i in 0..3 {
+        for j in 0..3 {
+            for p in 0..6 {
+                for q in 0..6 {
+                    kk[(i, j)] += g[p][i] * c[p][q] * g[q][j];
+                }
+            }
+        }
+    }
+    let kuv = kk.fixed_view::<2, 2>(0, 0).into_owned();
+    let kuvw = kk.fixed_view::<2, 1>(0, 2).into_owned();
+    let inv = kuv.try_inverse().expect("in-plane stiffness invertible");
+    let s = kk[(2, 2)] - (kuvw.transpose() * inv * kuvw)[(0, 0)];
+    -s / (k * k)
+}
+
+/// Donnell's classical axial buckling resultant of the (m, n) mode of a simply supported
+/// isotropic cylinder (Young's modulus e, thickness h, rigidity d), negative:
+/// −N_x = D (k² + β²)² / k² + (E h / R²) k² / (k² + β²)², k = mπ/L, β = n/R.
+pub fn donnell_axial_buckling(
+    e: f64,
+    h: f64,
+    d: f64,
+    length: f64,
+    radius: f64,
+    m: usize,
+    n: usize,
+) -> f64 {
+    let k = m as f64 * std::f64::consts::PI / length;
+    let b = n as f64 / radius;
+    let s = k * k + b * b;
+    -(d * s * s / (k * k) + e * h / (radius * radius) * k * k / (s * s))
+}
+
 /// The lowest `count` frequencies (rad/s, ascending) at fixed n over m = 1..=count+5, taking the
 /// lowest (transverse-dominated) root of each m.
 pub fn cylinder_ss_lowest(

@@ -17,6 +17,9 @@
 //! - [`required_damping`]: the flutter boundary by required structural damping (V-g):
 //!   g = |Im λ| / Re λ of Ω² + β K̄a by a uniform scan and bisection, with the pair's onset and
 //!   the humps below it, for the Ritz models; two-mode closed forms against stiffness damping;
+//! - [`prestress`]: thermal resultants, Navier buckling loads, and the plate Ritz with its own
+//!   geometric stiffness for buckling and prestressed flutter; the cylinder's axial buckling
+//!   is [`cylinder::cylinder_ss_axial_buckling`];
 //! - [`numerics`]: Gauss–Legendre, bubble-weighted Jacobi bases, eigen-solvers and the
 //!   undamped coalescence search shared by the Ritz modules.
 
@@ -25,6 +28,7 @@ pub mod cylinder;
 pub mod damping;
 pub mod navier;
 pub mod numerics;
+pub mod prestress;
 pub mod required_damping;
 pub mod ritz_panel;
 pub mod ritz_plate;

@@ -81,7 +81,7 @@ pub struct PlateRitz {
 }
 
 /// 1-D integrals I[f][g][da][db](i, k) = ∫ (dᵃX_i^f)(dᵇX_k^g) dx over [0, len].
-fn integrals_1d(len: f64, p: usize, exps: [u32; 3]) -> Vec<Vec<[[Mat<f64>; 3]; 3]>> {
+pub(crate) fn integrals_1d(len: f64, p: usize, exps: [u32; 3]) -> Vec<Vec<[[Mat<f64>; 3]; 3]>> {
     let (xi, wq) = gauss_legendre(p + 8);
     let sc = 2.0 / len;
     let bases: Vec<[Mat<f64>; 3]> = exps.iter().map(|&k| bubble_basis(k, p, &xi, &wq)).collect();

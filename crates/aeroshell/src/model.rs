@@ -10,6 +10,7 @@ use crate::error::{Error, Result, positive};
 use crate::harmonic::HarmonicTable;
 use crate::laminate::Laminate;
 use crate::mesh::{Boundary, EdgeCondition, Mesh};
+use crate::prestress::PrestressField;
 use crate::surface::{
     Cone, Cylinder, CylindricalPanel, DoublyCurvedPanel, Plate, SphericalPanel, Surface,
 };
@@ -332,6 +333,33 @@ pub struct Model {
     ring_waves: Option<usize>,
     /// A ring of one standing family.
     standing: bool,
+    /// Point supports of movable edges (node, slot).
+    point_supports: Vec<(usize, usize)>,
+    /// The prestress of a prestressed model, and its stiffness without it.
+    prestressing: Option<Arc<Prestressing>>,
+}
+
+/// A prestressed model's prestress and the stiffness K without its K_G.
+#[derive(Debug)]
+struct Prestressing {
+    field: PrestressField,
+    base: SparseColMat<usize, f64>,
+}
+
+/// The point supports ([`crate::supports`]) of a model whose `boundary` has a movable
+/// edge; none otherwise.
+fn movable_supports(
+    boundary: &Boundary,
+    geometry: &Geometry,
+    dofs: &DofMap,
+    k: &SparseColMat<usize, f64>,
+    m: &SparseColMat<usize, f64>,
+) -> Result<Vec<(usize, usize)>> {
+    if !boundary.has_movable(geometry.is_revolution()) {
+        return Ok(Vec::new());
+    }
+    let rigid = crate::supports::rigid_motions(k, m, dofs)?;
+    Ok(crate::supports::point_supports(&rigid.in_plane, dofs))
 }
 
 impl Model {
@@ -482,6 +510,18 @@ impl Model {
             [em.k.as_slice().to_vec(), em.m.as_slice().to_vec()]
         });
         let [k, m] = pattern.assemble_many(mesh.element_count(), |e| rows.get(e));
+        // Movable edges leave rigid in-plane motion: hold it by point supports and number
+        // and assemble again without those DOFs.
+        let (dofs, pattern, k, m, point_supports) =
+            match movable_supports(&boundary, &geometry, &dofs, &k, &m)? {
+                points if points.is_empty() => (dofs, pattern, k, m, points),
+                points => {
+                    let dofs = dofs.holding_points(&points);
+                    let pattern = Pattern::new(&mesh, &dofs);
+                    let [k, m] = pattern.assemble_many(mesh.element_count(), |e| rows.get(e));
+                    (dofs, pattern, k, m, points)
+                }
+            };
         Ok(Self {
             geometry,
             surface,
@@ -500,6 +540,68 @@ impl Model {
             quarter,
             ring_waves: waves,
             standing,
+            point_supports,
+            prestressing: None,
+        })
+    }
+
+    /// The node-local (node, slot) in-plane value DOFs held as point supports of movable
+    /// edges ([`crate::mesh::EdgeCondition::is_movable`]; empty without them): one per
+    /// rigid in-plane motion those edges leave ([`crate::supports`]).
+    pub fn point_supports(&self) -> &[(usize, usize)] {
+        &self.point_supports
+    }
+
+    /// The prestress of a model made by [`Model::prestressed`]: its loads, resultants
+    /// and warnings; none on an unprestressed model.
+    pub fn prestress(&self) -> Option<&PrestressField> {
+        self.prestressing.as_ref().map(|p| &p.field)
+    }
+
+    /// K without a prestress: [`Model::stiffness`] of an unprestressed model, K of
+    /// K + K_G of a prestressed one.
+    pub fn base_stiffness(&self) -> &SparseColMat<usize, f64> {
+        self.prestressing.as_ref().map_or(&self.k, |p| &p.base)
+    }
+
+    /// Gauss points per direction of the element rule.
+    pub fn quadrature_order(&self) -> usize {
+        self.order
+    }
+
+    /// This model with the stiffness K + `kg` (K the base stiffness) and the prestress
+    /// `field` kept for output; the mass, numbering, pattern and any aerodynamic
+    /// operators already assembled are shared.
+    pub(crate) fn with_prestress(
+        &self,
+        field: PrestressField,
+        kg: &SparseColMat<usize, f64>,
+    ) -> Result<Model> {
+        let base = self.base_stiffness().clone();
+        let mut k = base.clone();
+        for (x, g) in k.val_mut().iter_mut().zip(kg.val()) {
+            *x += g;
+        }
+        Ok(Self {
+            geometry: self.geometry,
+            surface: self.geometry.surface()?,
+            laminate: self.laminate.clone(),
+            boundary: self.boundary,
+            options: self.options,
+            mesh: self.mesh.clone(),
+            dofs: self.dofs.clone(),
+            pattern: self.pattern.clone(),
+            order: self.order,
+            k,
+            m: self.m.clone(),
+            aero: self.aero.clone(),
+            aero_w: self.aero_w.clone(),
+            harmonics: self.harmonics.clone(),
+            quarter: self.quarter,
+            ring_waves: self.ring_waves,
+            standing: self.standing,
+            point_supports: self.point_supports.clone(),
+            prestressing: Some(Arc::new(Prestressing { field, base })),
         })
     }
 

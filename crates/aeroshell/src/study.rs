@@ -282,9 +282,10 @@ impl Model {
         (o.nx.unwrap_or(dx), o.ny.unwrap_or(dy))
     }
 
-    /// This structure on the mesh `(nx, ny)`, every other input the same.
+    /// This structure on the mesh `(nx, ny)`, every other input the same (a prestress
+    /// too: its state is solved again on the new mesh).
     pub fn with_mesh(&self, (nx, ny): (usize, usize)) -> Result<Model> {
-        Model::new(
+        let model = Model::new(
             *self.geometry(),
             self.laminate().clone(),
             *self.boundary(),
@@ -293,7 +294,11 @@ impl Model {
                 ny: Some(ny),
                 ..*self.options()
             },
-        )
+        )?;
+        match self.prestress() {
+            Some(field) => model.prestressed(&field.load),
+            None => Ok(model),
+        }
     }
 
     /// The flutter boundary converged in the mesh ([`MeshStudy`]): solved on this model's

@@ -6,6 +6,7 @@ mod flutter;
 mod laminate;
 mod panels;
 mod plates;
+mod prestress;
 mod properties;
 mod required_damping;
 mod ring;

@@ -62,6 +62,26 @@ impl DofMap {
         Self { map, free }
     }
 
+    /// This numbering with the node-local slots `points` (node, slot) held as well (the
+    /// point supports of movable edges), the others renumbered in the same order.
+    pub fn holding_points(&self, points: &[(usize, usize)]) -> Self {
+        let mut fixed: Vec<bool> = self.map.iter().map(Option::is_none).collect();
+        for &(node, slot) in points {
+            fixed[node * NODE_DOFS + slot] = true;
+        }
+        let mut free = 0;
+        let map = fixed
+            .into_iter()
+            .map(|f| {
+                (!f).then(|| {
+                    free += 1;
+                    free - 1
+                })
+            })
+            .collect();
+        Self { map, free }
+    }
+
     /// Number of free DOFs (equations).
     pub fn len(&self) -> usize {
         self.free

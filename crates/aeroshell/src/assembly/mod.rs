@@ -3,9 +3,11 @@
 mod dof_map;
 mod pattern;
 mod product;
+mod restrict;
 mod rows;
 
 pub use dof_map::DofMap;
 pub use pattern::Pattern;
 pub use product::{spmm, spmm_into, spmm_t_into, spmm_t_pair_into};
+pub use restrict::restricted;
 pub(crate) use rows::RowShared;

@@ -7,6 +7,7 @@
 //! modes are M-orthonormal Ritz vectors whose residuals are checked.
 
 pub(crate) mod block;
+mod buckling;
 mod dense;
 mod factor;
 mod lanczos;
@@ -15,6 +16,7 @@ mod ritz;
 mod shift_invert;
 mod tridiagonal;
 
+pub use buckling::{BucklingModes, buckling_modes};
 pub use dense::dense_modes;
 pub use factor::ShiftInvert;
 pub use shift_invert::sparse_modes;

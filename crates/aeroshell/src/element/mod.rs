@@ -4,14 +4,18 @@
 //! Nodal derivatives are taken with respect to the surface parameters (α1, α2), not the
 //! element's (ξ, η), so elements of different size join C1.
 
+mod geometric;
 mod hermite;
 mod kinematics;
 mod quadrature;
 mod ring;
 mod shell;
 
+pub use geometric::{geometric_matrix, ring_geometric_matrix};
+pub(crate) use hermite::hermite_1d;
 pub use hermite::{Jet, ShapeJets, shape_jets};
 pub use kinematics::strain_matrix;
+pub(crate) use kinematics::strains;
 pub use quadrature::gauss_legendre;
 pub use ring::{RING_DOFS, STANDING_HELD, ring_aero_blocks, ring_matrices};
 pub use shell::{ElementMatrices, Rect, element_matrices};

@@ -48,7 +48,7 @@ pub const STANDING_HELD: [usize; 6] = [
 
 /// The jets in (s, θ) of the 8 functions of one field at Gauss point ξ of an element of
 /// length `h`, at θ = 0 (`sin_station` false) or θ = π/2n, indexed `node * 4 + slot`.
-fn ring_jets(xi: f64, h: f64, n: usize, sin_station: bool) -> [Jet; 8] {
+pub(super) fn ring_jets(xi: f64, h: f64, n: usize, sin_station: bool) -> [Jet; 8] {
     let n = n as f64;
     // cos nθ and sin nθ at the station.
     let (c, s) = if sin_station { (0.0, 1.0) } else { (1.0, 0.0) };
@@ -69,7 +69,7 @@ fn ring_jets(xi: f64, h: f64, n: usize, sin_station: bool) -> [Jet; 8] {
 }
 
 /// Element DOF of term i = node * 4 + slot of `field` (the first two nodes of the 48).
-fn ring_dof(i: usize, field: usize) -> usize {
+pub(super) fn ring_dof(i: usize, field: usize) -> usize {
     dof(i / 4, field, i % 4)
 }
 

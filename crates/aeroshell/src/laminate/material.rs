@@ -1,10 +1,11 @@
 //! An orthotropic ply material in its principal axes.
 
-use crate::error::{Error, Result, positive};
+use crate::error::{Error, Result, finite, positive};
 use nalgebra::Matrix3;
 
 /// Orthotropic lamina: moduli along (1) and across (2) the fibres, in-plane shear modulus,
-/// major Poisson ratio and mass density per unit volume.
+/// major Poisson ratio, mass density per unit volume and the coefficients of thermal
+/// expansion along and across the fibres (0 unless given: no thermal strain).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(try_from = "MaterialFields")]
 pub struct Material {
@@ -18,6 +19,17 @@ pub struct Material {
     pub nu12: f64,
     /// ρ, mass per unit volume.
     pub rho: f64,
+    /// α1, thermal expansion along the fibres (strain per unit temperature change).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub alpha1: f64,
+    /// α2, thermal expansion across the fibres.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub alpha2: f64,
+}
+
+/// Serde's test for leaving an unset expansion coefficient out of the output.
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 impl Material {
@@ -49,7 +61,31 @@ impl Material {
             g12,
             nu12,
             rho,
+            alpha1: 0.0,
+            alpha2: 0.0,
         })
+    }
+
+    /// This material with the thermal expansion coefficients α1 (along the fibres) and α2
+    /// (across), each finite (errors name `material.alpha1`, `material.alpha2`).
+    pub fn with_expansion(self, alpha1: f64, alpha2: f64) -> Result<Self> {
+        self.with_expansion_named("material", alpha1, alpha2)
+    }
+
+    /// As [`Material::with_expansion`], with error keys prefixed by `prefix`.
+    pub fn with_expansion_named(self, prefix: &str, alpha1: f64, alpha2: f64) -> Result<Self> {
+        finite(&format!("{prefix}.alpha1"), alpha1)?;
+        finite(&format!("{prefix}.alpha2"), alpha2)?;
+        Ok(Self {
+            alpha1,
+            alpha2,
+            ..self
+        })
+    }
+
+    /// True when the material has a thermal expansion (α1 or α2 ≠ 0).
+    pub fn expands(&self) -> bool {
+        self.alpha1 != 0.0 || self.alpha2 != 0.0
     }
 
     /// An isotropic material (G = E / (2(1 + ν))); errors name `material.e`, `material.nu`
@@ -65,7 +101,9 @@ impl Material {
     /// Checks the rules of [`Material::new`] on a material built field by field, with
     /// error keys prefixed by `prefix`.
     pub fn validate(&self, prefix: &str) -> Result<()> {
-        Self::named(prefix, self.e1, self.e2, self.g12, self.nu12, self.rho).map(drop)
+        Self::named(prefix, self.e1, self.e2, self.g12, self.nu12, self.rho)?
+            .with_expansion_named(prefix, self.alpha1, self.alpha2)
+            .map(drop)
     }
 
     /// ν21 = ν12 E2 / E1.
@@ -92,11 +130,15 @@ struct MaterialFields {
     g12: f64,
     nu12: f64,
     rho: f64,
+    #[serde(default)]
+    alpha1: f64,
+    #[serde(default)]
+    alpha2: f64,
 }
 
 impl TryFrom<MaterialFields> for Material {
     type Error = Error;
     fn try_from(f: MaterialFields) -> Result<Self> {
-        Material::new(f.e1, f.e2, f.g12, f.nu12, f.rho)
+        Material::new(f.e1, f.e2, f.g12, f.nu12, f.rho)?.with_expansion(f.alpha1, f.alpha2)
     }
 }

@@ -1,12 +1,14 @@
 //! Classical lamination theory: orthotropic plies, rotated stiffness Q̄(θ), the A, B, D
-//! matrices, and the layup-code parser.
+//! matrices, the thermal resultants N_T, M_T, and the layup-code parser.
 
 mod abd;
 mod layup;
 mod material;
 mod ply;
+mod thermal;
 
 pub use abd::{Abd, Laminate};
 pub use layup::parse_layup;
 pub use material::Material;
-pub use ply::{Ply, qbar};
+pub use ply::{Ply, alpha_bar, qbar};
+pub use thermal::ThermalResultants;

@@ -1,7 +1,7 @@
 //! A ply and the rotated reduced stiffness Q̄(θ).
 
 use super::Material;
-use nalgebra::Matrix3;
+use nalgebra::{Matrix3, Vector3};
 
 /// One ply: material, fibre angle from α1 (degrees, positive towards α2) and thickness.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -29,4 +29,17 @@ pub fn qbar(q: &Matrix3<f64>, angle_deg: f64) -> Matrix3<f64> {
     let b16 = (q11 - q12 - 2.0 * q66) * s * c2 * c + (q12 - q22 + 2.0 * q66) * s2 * s * c;
     let b26 = (q11 - q12 - 2.0 * q66) * s2 * s * c + (q12 - q22 + 2.0 * q66) * s * c2 * c;
     Matrix3::new(b11, b12, b16, b12, b22, b26, b16, b26, b66)
+}
+
+/// The thermal expansion of a ply rotated by θ in the laminate axes, engineering shear:
+/// ᾱ = (α1 c² + α2 s², α1 s² + α2 c², 2 (α1 − α2) s c), the strain a free ply takes per
+/// unit temperature rise.
+pub fn alpha_bar(material: &Material, angle_deg: f64) -> Vector3<f64> {
+    let (s, c) = angle_deg.to_radians().sin_cos();
+    let (a1, a2) = (material.alpha1, material.alpha2);
+    Vector3::new(
+        a1 * c * c + a2 * s * s,
+        a1 * s * s + a2 * c * c,
+        2.0 * (a1 - a2) * s * c,
+    )
 }

@@ -20,6 +20,14 @@ pub enum EdgeCondition {
     SimplySupportedImmovable,
     /// Nothing held.
     Free,
+    /// w = 0 only, the in-plane displacements free (Hoff's S4: N_n = N_nt = 0), the
+    /// support of the classical plate-buckling solutions. The rigid in-plane motion the
+    /// edges then leave is removed by a minimal set of point supports
+    /// ([`crate::Model::point_supports`]).
+    SimplySupportedMovable,
+    /// w = ∂w/∂n = 0, the in-plane displacements free (point supports as
+    /// [`EdgeCondition::SimplySupportedMovable`]).
+    ClampedMovable,
     /// Plane of symmetry: ∂u_t/∂n = ∂w/∂n = 0 and the normal in-plane displacement = 0
     /// (the straight edges of a symmetric shell strip).
     #[serde(skip_deserializing)]
@@ -39,11 +47,14 @@ impl EdgeCondition {
             "simply_supported" => Self::SimplySupported,
             "simply_supported_immovable" => Self::SimplySupportedImmovable,
             "free" => Self::Free,
+            "simply_supported_movable" => Self::SimplySupportedMovable,
+            "clamped_movable" => Self::ClampedMovable,
             _ => {
                 return Err(Error::invalid(
                     key,
                     format!("\"{s}\""),
-                    "one of clamped, simply_supported, simply_supported_immovable, free",
+                    "one of clamped, simply_supported, simply_supported_immovable, free, \
+                     simply_supported_movable, clamped_movable",
                 ));
             }
         })
@@ -56,9 +67,18 @@ impl EdgeCondition {
             Self::SimplySupported => "simply_supported",
             Self::SimplySupportedImmovable => "simply_supported_immovable",
             Self::Free => "free",
+            Self::SimplySupportedMovable => "simply_supported_movable",
+            Self::ClampedMovable => "clamped_movable",
             Self::Symmetry => "symmetry",
             Self::Antisymmetry => "antisymmetry",
         }
+    }
+
+    /// True for the conditions that leave both in-plane displacements free
+    /// ([`EdgeCondition::SimplySupportedMovable`], [`EdgeCondition::ClampedMovable`]),
+    /// whose model removes the rigid in-plane motion by point supports.
+    pub fn is_movable(&self) -> bool {
+        matches!(self, Self::SimplySupportedMovable | Self::ClampedMovable)
     }
 
     /// Node-local DOFs (0..12) removed on an edge whose normal is α1 (`normal_is_1`) or α2.
@@ -89,6 +109,11 @@ impl EdgeCondition {
                 out.extend(zero(FIELD_W));
             }
             Self::Free => {}
+            Self::SimplySupportedMovable => out.extend(zero(FIELD_W)),
+            Self::ClampedMovable => {
+                out.extend(zero(FIELD_W));
+                out.extend(zero_dn(FIELD_W));
+            }
             Self::Symmetry => {
                 out.extend(zero(u_normal));
                 out.extend(zero_dn(u_tangent));
@@ -116,6 +141,17 @@ pub struct Boundary {
 }
 
 impl Boundary {
+    /// True when an edge of `revolution` (only x0, x1) or of a plate or panel (all four)
+    /// is movable ([`EdgeCondition::is_movable`]).
+    pub fn has_movable(&self, revolution: bool) -> bool {
+        let edges: &[EdgeCondition] = if revolution {
+            &[self.x0, self.x1]
+        } else {
+            &[self.x0, self.x1, self.y0, self.y1]
+        };
+        edges.iter().any(EdgeCondition::is_movable)
+    }
+
     /// The same condition on every edge.
     pub fn all(c: EdgeCondition) -> Self {
         Self {
