@@ -168,7 +168,9 @@ fn verification_count(counts: &[usize], n: usize, max_modes: usize) -> Option<us
 /// a count of at least 2n (at most `max_modes`; from `max_modes` on an agreement stands;
 /// the counts between are skipped) that agrees with it; one that does not goes on as a
 /// new count of the loop. (The seed's Fig. 19 panel at ψ = 30° agrees at 27 modes on
-/// modes 3–4, 40 % above the boundary of modes 21–22 that 60 modes hold.)
+/// modes 3–4, 40 % above the boundary of modes 21–22 that 60 modes hold.) The last count
+/// of a complete basis ([`KeptModes::complete`](super::KeptModes)) is converged: it is
+/// the full-order answer on the mesh (a ring of 20–70 elements has 120–420 DOFs).
 pub(super) fn count_loop(
     red: &Reduced,
     opts: &FlutterOptions,
@@ -273,6 +275,10 @@ pub(super) fn count_loop(
                     }
                     Verify::Doubled { .. } => pending = history.last().cloned(),
                 }
+            }
+            // Every mode of a complete basis: no truncation left to converge.
+            if n == nk && red.modes.complete {
+                converged = true;
             }
             if converged {
                 break;

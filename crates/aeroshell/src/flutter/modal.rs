@@ -29,6 +29,10 @@ pub struct KeptModes {
     pub purity: Option<Vec<f64>>,
     /// The kept natural modes on the FE DOFs (for expanding flutter modes).
     pub phi: Mat<f64>,
+    /// The natural modes were every mode of the model and those left out are decoupled
+    /// from the flow (no w, or another harmonic of an exact strip): the basis is the whole
+    /// discrete space, its boundary the full-order one, with no modal truncation.
+    pub complete: bool,
 }
 
 /// The flow-independent part of the reduction: the kept modes and the projections
@@ -220,6 +224,8 @@ impl ModalBasis {
         let k1 = adapt_degenerate(&mut phi, &omega2, |p| {
             operators.project(AeroOperator::K1, p)
         })?;
+        let complete =
+            modes.len() >= model.dofs() && (other_harmonics.is_empty() || model.is_exact_strip());
         let modes = Arc::new(KeptModes {
             omega2,
             kept,
@@ -227,6 +233,7 @@ impl ModalBasis {
             other_harmonics,
             purity,
             phi,
+            complete,
         });
         let done: [OnceLock<Mat<f64>>; 4] = Default::default();
         if let Some(k1) = k1 {
