@@ -224,6 +224,29 @@ mod tests {
         assert!(last < 1e-3);
     }
 
+    /// A long cylinder's n = 1, m = 1 axial buckling is Euler's column, P = π² E I / L² with
+    /// I = π R³ h, N_x = −π² E R² h / (2 L²), when the prestress works on the whole slope of
+    /// the lateral motion Y(x); Donnell's rotations keep only w_x = Y′ cos θ of it (not the
+    /// tangential v_x = −Y′ sin θ on the flanks), half of ∫ Y′² dθ, so this theory gives
+    /// twice Euler's load there (observed 1.996 at L/R = 100). Short waves tend to
+    /// Donnell's closed form (observed 6e-5 at (m, n) = (40, 60)).
+    #[test]
+    fn axial_buckling_limits() {
+        let (e, nu, h, r) = (1.0e7, 0.3, 0.1, 10.0);
+        let wall = Wall::isotropic(e, nu, 1.0, h);
+        let l = 100.0 * r;
+        let euler = -std::f64::consts::PI.powi(2) * e * r * r * h / (2.0 * l * l);
+        let n1 = cylinder_ss_axial_buckling(&wall, l, r, 1, 1);
+        println!("Euler column {euler:.6}, cylinder n = 1 {n1:.6}");
+        assert!((n1 / euler / 2.0 - 1.0).abs() < 3e-3);
+        let d = rigidity(e, nu, h);
+        let (m, n) = (40, 60);
+        let sk = cylinder_ss_axial_buckling(&wall, 10.0, r, m, n);
+        let don = donnell_axial_buckling(e, h, d, 10.0, r, m, n);
+        println!("(m, n) = ({m}, {n}): Sanders {sk:.4}, Donnell {don:.4}");
+        assert!((sk / don - 1.0).abs() < 1e-3);
+    }
+
     /// Seed steel cylinder (L = 40, R = 20, h = 0.04): frequencies positive and the fundamental
     /// (m = 1) minimum over n falls in 8..=13, consistent with the seed's Fig. 6 (flutter
     /// frequency minimum at n = 11).

@@ -4,8 +4,11 @@
 //! The prestress does work on the rotations of the normal:
 //! U_G = ½ ∫ [N11 β1² + N22 β2² + 2 N12 β1 β2] dA, with Donnell's rotations
 //! β1 = −∂1w/A1 and β2 = −∂2w/A2 (Sanders would add u1/R1, u2/R2 and the in-plane
-//! rotation φ, which matter only for long waves on strongly curved walls). K_G is its
-//! Hessian, so it couples the w DOFs only:
+//! rotation φ). They leave out the slope of the tangential displacement, which long
+//! waves of low n carry: the column mode of a long cylinder (n = 1, its lateral motion
+//! tangential on the flanks) gets half the prestress work, so twice Euler's load (the
+//! reference crate's `axial_buckling_limits`); shell modes of n ≥ 2 and every plate mode
+//! are what it is for. K_G is the Hessian, so it couples the w DOFs only:
 //! K_G,ij = ∫ [N11 g1i g1j + N22 g2i g2j + N12 (g1i g2j + g2i g1j)] dA, gk = ∂kN/Ak.
 //! It is linear in N: the K_G of μ N is μ K_G.
 
