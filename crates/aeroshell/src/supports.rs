@@ -24,6 +24,12 @@ use nalgebra::{DMatrix, SymmetricEigen};
 /// Lowest modes examined for rigid motion (a body in space has 6).
 const PROBE: usize = 12;
 
+/// |ω²| / max Kii/Mii below which a mode is rigid: the exact rigid motions come out at
+/// round-off, ≈ 1e-17, while a near-rigid one that a curvature stiffens is a real mode
+/// (the in-plane turn of a 10 × 10 cylindrical panel of R = 100 on S4 edges: 5.8e-10,
+/// its first bending mode 3.2e-6) and keeps no point support.
+const ZERO: f64 = 1e-12;
+
 /// Share of a zero mode's M-norm on w below which it is an in-plane motion (as the
 /// flutter basis's test of a legitimate zero mode).
 const NO_W: f64 = 1e-6;
@@ -36,8 +42,8 @@ pub(crate) struct RigidMotions {
     pub with_w: usize,
 }
 
-/// The zero modes of K (|ω²| below 10⁻⁸ max Kii/Mii, the eigen-solver's own zero-mode
-/// test, among the lowest [`PROBE`]), split into the in-plane combinations and the rest.
+/// The zero modes of K (|ω²| below [`ZERO`] max Kii/Mii among the lowest [`PROBE`]),
+/// split into the in-plane combinations and the rest.
 pub(crate) fn rigid_motions(
     k: &SparseColMat<usize, f64>,
     m: &SparseColMat<usize, f64>,
@@ -47,7 +53,7 @@ pub(crate) fn rigid_motions(
     let (md, _) = modes(k, m, PROBE.min(n), &EigenOptions::default())?;
     let scale = diagonal_ratio(k, m);
     let zero: Vec<usize> = (0..md.len())
-        .filter(|&j| md.omega2[j].abs() < 1e-8 * scale)
+        .filter(|&j| md.omega2[j].abs() < ZERO * scale)
         .collect();
     let r = zero.len();
     if r == 0 {

@@ -750,3 +750,76 @@ fn prestress_inputs_are_checked() {
         PrestressState::Membrane
     );
 }
+
+/// Curved panels and shell strips take a prestress too. A cylindrical panel (axis along
+/// x, R = 100, 10 × 10, h = 0.1) on S4 edges under axial compression buckles above the
+/// flat plate's 4π²D/b² (curvature stiffens it), in both states, with the warning of a
+/// curved structure; it has two rigid in-plane motions (the slide along and the turn
+/// about its axis), so two point supports (its in-plane turn is stiffened by the
+/// curvature, a real mode). A cyclic strip of the axially compressed cylinder above, whose S2
+/// ends leave the axial translation free (held by a point support for the solve),
+/// carries the harmonics 0, n, 2n, …: its lowest factor lies at or below the n-wave
+/// ring's and within 2 % of the classical value (the axisymmetric mode is at it).
+#[test]
+fn curved_panels_and_strips_take_a_prestress() {
+    let (h, m) = (0.1, alu());
+    let d = rigidity(&m, h);
+    let panel = Model::new(
+        Geometry::CylindricalPanel {
+            length: 10.0,
+            width: 10.0,
+            radius: 100.0,
+        },
+        Laminate::single(m, h).unwrap(),
+        Boundary::all(EdgeCondition::SimplySupportedMovable),
+        ModelOptions {
+            nx: Some(8),
+            ny: Some(8),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let flat = 4.0 * PI * PI * d / 100.0;
+    for state in PrestressState::ALL {
+        let b = panel
+            .buckling(
+                &Prestress::edge_loads(-1.0, 0.0, 0.0).with_state(state),
+                &BucklingOptions::default(),
+            )
+            .unwrap();
+        println!(
+            "cylindrical panel {state:?}: N_cr {:.4} (flat plate {flat:.4}), {} point supports",
+            b.buckling_factor(),
+            panel.point_supports().len()
+        );
+        assert!(b.buckling_factor() > 1.05 * flat);
+        assert_eq!(panel.point_supports().len(), 2);
+        assert!(b.warnings.iter().any(|w| w.contains("curved")));
+    }
+    let (e, nu) = (1.0e7, 0.3);
+    let mat = Material::isotropic(e, nu, 2.5e-4).unwrap();
+    let cylinder = |cm, ny| {
+        Model::new(
+            Geometry::Cylinder {
+                length: 10.0,
+                radius: 10.0,
+            },
+            Laminate::single(mat, h).unwrap(),
+            Boundary::all(EdgeCondition::SimplySupported),
+            ModelOptions {
+                n: Some(10),
+                nx: Some(20),
+                ny,
+                circumferential: cm,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+    };
+    let load = Prestress::axial(-1.0);
+    let strip = factor(&cylinder(CircumferentialModel::CyclicStrip, Some(4)), &load);
+    let ring = factor(&cylinder(CircumferentialModel::Harmonic, None), &load);
+    let classical = e * h * h / (10.0 * (3.0 * (1.0 - nu * nu)).sqrt());
+    println!("cyclic strip {strip:.4}, ring n = 10 {ring:.4}, classical {classical:.4}");
+    assert!(strip <= ring * (1.0 + 1e-3) && rel(strip, classical) < 2e-2);
+}
