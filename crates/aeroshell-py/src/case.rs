@@ -30,7 +30,7 @@ pub(crate) fn model_of(case: &Case) -> Result<Model, Error> {
         });
     }
     let c = aeroshell_sweep::model::build(case)?;
-    Ok(Model::new(c.geometry, c.laminate, c.boundary, c.model)?)
+    Ok(c.model()?.model)
 }
 
 /// Every point of `case`, solved in parallel: the JSON of the CLI's results.json.

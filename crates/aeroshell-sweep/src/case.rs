@@ -17,6 +17,7 @@ mod material;
 mod model;
 mod order;
 pub mod plan;
+mod prestress;
 mod sweep;
 mod sweep_serde;
 #[cfg(test)]
@@ -31,6 +32,7 @@ pub use laminate::{LaminateSpec, PlySpec};
 pub use material::MaterialSpec;
 pub use model::{MeshSpec, ModesSpec, ShellSpec, circumferential_name};
 pub use plan::{Point, minimize_groups, plan};
+pub use prestress::PrestressSpec;
 pub use sweep::{
     MAX_POINTS, SweepAxis, SweepSpec, SweepValue, SweepValues, display_key, parse_range,
 };
@@ -115,6 +117,9 @@ pub struct Case {
     /// The flutter criterion (optional).
     #[serde(default)]
     pub flutter: FlutterSpec,
+    /// The prestress (optional): a temperature change and in-plane loads.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub prestress: Option<PrestressSpec>,
     /// Swept keys; expanded by [`plan()`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sweep: Option<SweepSpec>,
@@ -188,6 +193,13 @@ impl Case {
         self.modes.validate()?;
         self.shell.validate(kind)?;
         self.flutter.validate()?;
+        if let Some(p) = &self.prestress {
+            let expands = self
+                .materials
+                .values()
+                .any(|m| m.alpha1 != 0.0 || m.alpha2 != 0.0);
+            p.validate(kind, expands)?;
+        }
         if kind.is_revolution() {
             let model = self.circumferential_model();
             // A ring is one element row along the generator, the harmonic exact around it.

@@ -7,7 +7,8 @@ use aeroshell::eigen::EigenOptions;
 use aeroshell::flutter::{Flow, FlutterOptions};
 use aeroshell::laminate::Laminate;
 use aeroshell::mesh::{Boundary, EdgeCondition};
-use aeroshell::{Geometry, ModelOptions};
+use aeroshell::prestress::{Buckling, BucklingOptions, Prestress};
+use aeroshell::{Geometry, Model, ModelOptions};
 use faer::Par;
 
 /// Everything the core needs for one point: the model's inputs
@@ -27,6 +28,90 @@ pub struct CoreInputs {
     pub flow: Flow,
     /// Modal basis and β search.
     pub flutter: FlutterOptions,
+    /// The prestress as given (`[prestress]`, before any `buckling_fraction` scaling).
+    pub prestress: Option<Prestress>,
+    /// `prestress.buckling_fraction`.
+    pub buckling_fraction: Option<f64>,
+}
+
+/// A model of a case and what is known of its prestress.
+#[derive(Debug)]
+pub struct CaseModel {
+    /// The model, prestressed (K + K_G) when the case has a prestress.
+    pub model: Model,
+    /// The buckling of the applied prestress on the unprestressed structure: its factor
+    /// μ₁ (1/`buckling_fraction` with one), ΔT_cr, and the prestress's warnings;
+    /// `Err` with the reason when it has none (no compression) or failed.
+    pub buckling: Option<Result<BucklingSummary, String>>,
+}
+
+/// The buckling results a record reports.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BucklingSummary {
+    /// μ₁ of the applied prestress.
+    pub factor: f64,
+    /// The temperature change at buckling (thermal prestress only).
+    pub delta_t_cr: Option<f64>,
+}
+
+impl CoreInputs {
+    /// The core model; with a non-zero prestress, [`Model::prestressed`] by it (scaled to
+    /// `buckling_fraction` of buckling when given), and its buckling on the structure
+    /// without prestress ([`Model::buckling`]). A prestress the structure does not take,
+    /// or at or beyond buckling, is an error.
+    pub fn model(&self) -> Result<CaseModel, CaseError> {
+        let base = Model::new(
+            self.geometry,
+            self.laminate.clone(),
+            self.boundary,
+            self.model,
+        )?;
+        let Some(load) = self.prestress.filter(|p| !p.is_zero()) else {
+            return Ok(CaseModel {
+                model: base,
+                buckling: None,
+            });
+        };
+        let opts = BucklingOptions {
+            count: 1,
+            eigen: self.flutter.eigen,
+        };
+        let found: Result<Buckling, aeroshell::Error> = base.buckling(&load, &opts);
+        let (applied, buckling) = match (self.buckling_fraction, found) {
+            (Some(f), Ok(b)) => {
+                let mu = b.buckling_factor();
+                let summary = BucklingSummary {
+                    factor: 1.0 / f,
+                    delta_t_cr: b.delta_t_cr,
+                };
+                (load.scaled(f * mu), Ok(summary))
+            }
+            (Some(f), Err(e)) => {
+                return Err(crate::case::check::invalid(
+                    "prestress.buckling_fraction",
+                    f,
+                    format!("used with a prestress that buckles ({e})"),
+                ));
+            }
+            (None, Ok(b)) => (
+                load,
+                Ok(BucklingSummary {
+                    factor: b.buckling_factor(),
+                    delta_t_cr: b.delta_t_cr,
+                }),
+            ),
+            (None, Err(e)) => (load, Err(e.to_string())),
+        };
+        let model = if applied.is_zero() {
+            base
+        } else {
+            base.prestressed(&applied)?
+        };
+        Ok(CaseModel {
+            model,
+            buckling: Some(buckling),
+        })
+    }
 }
 
 /// The core inputs of one analysis (`case.sweep` is ignored: pass a plan point's case).
@@ -38,6 +123,8 @@ pub fn build(case: &Case) -> Result<CoreInputs, CaseError> {
         model: model_options(case),
         flow: flow(case),
         flutter: flutter_options(case),
+        prestress: case.prestress.map(|p| p.load()),
+        buckling_fraction: case.prestress.and_then(|p| p.buckling_fraction),
     })
 }
 
@@ -161,7 +248,10 @@ mod tests {
             model: mo,
             flow: fl,
             flutter: fo,
+            prestress: ps,
+            buckling_fraction: bf,
         } = build(&c).unwrap();
+        assert_eq!((ps, bf), (None, None));
         assert_eq!(
             g,
             Geometry::Plate {

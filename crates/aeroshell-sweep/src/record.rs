@@ -63,6 +63,12 @@ pub struct PointRecord {
     pub omega_g_rad_s: Option<f64>,
     /// The undamped β_cr (equal to `beta_cr` without damping in the case).
     pub undamped_beta_cr: Option<f64>,
+    /// The lowest buckling factor μ₁ of the case's `[prestress]` on the structure
+    /// without prestress (μ₁ times it buckles the structure; null: no prestress, or no
+    /// compression to buckle it, said in `warnings`).
+    pub buckling_factor: Option<f64>,
+    /// μ₁ ΔT, the temperature change at buckling (null: no thermal prestress).
+    pub delta_t_cr: Option<f64>,
     /// The coalescence intervals opening below β_g other than β_cr's: humps whose peak g
     /// stays below `structural_damping_g`.
     pub humps: Option<Vec<CoalescenceRecord>>,
@@ -166,6 +172,8 @@ impl PointRecord {
             lambda_g: None,
             omega_g_rad_s: None,
             undamped_beta_cr: None,
+            buckling_factor: None,
+            delta_t_cr: None,
             humps: None,
             warnings: Vec::new(),
             coalescences: None,
@@ -247,6 +255,7 @@ impl PointRecord {
 
     /// A named scalar result (`beta_cr`, `beta_star_cr`, `lambda_cr`, `omega_cr_rad_s`,
     /// `omega_star_cr`, `beta_g`, `beta_star_g`, `lambda_g`, `undamped_beta_cr`,
+    /// `buckling_factor`, `delta_t_cr`,
     /// `frequency_K`, `frequency_star_K`), when the point was solved (status `ok`) and the
     /// value is finite.
     pub fn quantity(&self, name: &str) -> Option<f64> {
@@ -267,6 +276,8 @@ impl PointRecord {
             "beta_star_g" => self.beta_star_g,
             "lambda_g" => self.lambda_g,
             "undamped_beta_cr" => self.undamped_beta_cr,
+            "buckling_factor" => self.buckling_factor,
+            "delta_t_cr" => self.delta_t_cr,
             _ => {
                 if let Some(k) = name.strip_prefix("frequency_star_") {
                     nth(&self.frequency_star, k)

@@ -5,7 +5,7 @@
 
 use crate::case::{Case, CaseError, Point};
 use crate::detail::{DIAGRAM_EXTENSION, PointDetail};
-use crate::model;
+use crate::model::{self, BucklingSummary};
 use crate::nondim::Scales;
 use crate::record::{BoundaryNames, MeshStepRecord, Param, Params, PointRecord, PointSetup};
 use crate::shapes::ShapeField;
@@ -128,13 +128,16 @@ fn panic_message(p: Box<dyn std::any::Any + Send>) -> String {
 }
 
 /// The model of a group and its flutter options (the same for every point of it).
-type Structure = (Model, FlutterOptions);
+type Structure = (
+    Model,
+    FlutterOptions,
+    Option<Result<BucklingSummary, String>>,
+);
 
 fn structure(case: &Case) -> Result<Structure, String> {
     let core = model::build(case).map_err(|e| e.to_string())?;
     let fo = core.flutter;
-    let m = Model::new(core.geometry, core.laminate, core.boundary, core.model)
-        .map_err(|e| e.to_string())?;
+    let model::CaseModel { model: m, buckling } = core.model().map_err(|e| e.to_string())?;
     // A case asking for more modes than the mesh has DOFs hears so with its mesh.
     if let Some(count) = fo.modes
         && count > m.dofs()
@@ -152,7 +155,7 @@ fn structure(case: &Case) -> Result<Structure, String> {
         )
         .to_string());
     }
-    Ok((m, fo))
+    Ok((m, fo, buckling))
 }
 
 /// Flutter of one point on a group's shared bases.
@@ -162,6 +165,7 @@ fn flutter(
     point: &Point,
     setup: &PointSetup,
     detail: bool,
+    buckling: Buckled<'_>,
 ) -> Result<Outcome, CaseError> {
     let model::CoreInputs {
         laminate,
@@ -191,7 +195,8 @@ fn flutter(
             });
         }
     };
-    let record = PointRecord::solved(setup, &scales, &r, m.dofs());
+    let mut record = PointRecord::solved(setup, &scales, &r, m.dofs());
+    with_prestress(&mut record, m, buckling);
     let detail = match detail {
         true => Some(PointDetail {
             index: point.index,
@@ -206,6 +211,28 @@ fn flutter(
     Ok(Outcome { record, detail })
 }
 
+/// The buckling of a group's prestress ([`model::CaseModel::buckling`]).
+type Buckled<'a> = &'a Option<Result<BucklingSummary, String>>;
+
+/// The buckling factor, ΔT_cr and the prestress's warnings in a solved point's record.
+fn with_prestress(record: &mut PointRecord, m: &Model, buckling: Buckled<'_>) {
+    match buckling {
+        Some(Ok(b)) => {
+            record.buckling_factor = Some(b.factor);
+            record.delta_t_cr = b.delta_t_cr;
+        }
+        Some(Err(why)) => record
+            .warnings
+            .push(format!("prestress: no buckling factor ({why})")),
+        None => {}
+    }
+    if let Some(p) = m.prestress() {
+        record
+            .warnings
+            .extend(p.warnings.iter().map(|w| format!("prestress: {w}")));
+    }
+}
+
 /// Called with each outcome as soon as its point is solved (on a worker thread).
 pub type OnSolved<'a> = &'a (dyn Fn(&Outcome) + Sync);
 
@@ -217,8 +244,11 @@ fn solve_one(
     point: &Point,
     setup: &PointSetup,
     detail: bool,
+    buckling: Buckled<'_>,
 ) -> Outcome {
-    match catch_unwind(AssertUnwindSafe(|| flutter(m, bases, point, setup, detail))) {
+    match catch_unwind(AssertUnwindSafe(|| {
+        flutter(m, bases, point, setup, detail, buckling)
+    })) {
         Ok(Ok(o)) => o,
         Ok(Err(e)) => Outcome {
             record: PointRecord::failed(setup, e.to_string(), None),
@@ -267,7 +297,7 @@ fn solve_group<'p>(
         outcomes,
         check: None,
     };
-    let (m, fo) = match catch_unwind(AssertUnwindSafe(|| structure(&points[0].case))) {
+    let (m, fo, buckling) = match catch_unwind(AssertUnwindSafe(|| structure(&points[0].case))) {
         Ok(Ok(s)) => s,
         Ok(Err(e)) => return failed(fail(&e), setups.clone()),
         Err(p) => return failed(fail(&panic_message(p)), setups.clone()),
@@ -280,7 +310,7 @@ fn solve_group<'p>(
     let outcomes: Vec<Outcome> = points
         .par_iter()
         .zip(setups.par_iter())
-        .map(|(p, su)| solve_one(&m, &bases, p, su, detail(p.index)))
+        .map(|(p, su)| solve_one(&m, &bases, p, su, detail(p.index), &buckling))
         .collect();
     let check = case.mesh.converges().then(|| {
         MeshCheck::new(
@@ -363,7 +393,9 @@ impl MeshCheck {
             })
             .collect();
         let none = vec![None; todo.len()];
-        let Ok(Ok((m, fo))) = catch_unwind(AssertUnwindSafe(|| structure(&refined[0].case))) else {
+        let Ok(Ok((m, fo, buckling))) =
+            catch_unwind(AssertUnwindSafe(|| structure(&refined[0].case)))
+        else {
             self.0.update(&none);
             return;
         };
@@ -379,7 +411,7 @@ impl MeshCheck {
                     mesh: (nx, ny),
                     ..setups[k].clone()
                 };
-                solve_one(&m, &bases, p, &su, detail(p.index))
+                solve_one(&m, &bases, p, &su, detail(p.index), &buckling)
             })
             .collect();
         let studied: Vec<Option<StudyPoint>> = new.iter().map(study_point).collect();

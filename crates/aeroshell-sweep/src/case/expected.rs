@@ -17,7 +17,7 @@ pub const DEFAULT_REL_TOL: f64 = 0.01;
 /// Named scalar results: `frequency_K` is ω_K in rad/s, `frequency_star_K` the
 /// nondimensional ω*_K (K = 1, 2, …); `beta_g`, `beta_star_g`, `lambda_g` where the
 /// required damping reaches `flutter.structural_damping_g`; `undamped_beta_cr`.
-pub const QUANTITIES: [&str; 9] = [
+pub const QUANTITIES: [&str; 11] = [
     "beta_cr",
     "beta_star_cr",
     "lambda_cr",
@@ -27,6 +27,8 @@ pub const QUANTITIES: [&str; 9] = [
     "beta_star_g",
     "lambda_g",
     "undamped_beta_cr",
+    "buckling_factor",
+    "delta_t_cr",
 ];
 
 /// Whether `name` is a result quantity: one of [`QUANTITIES`], `frequency_K` or `frequency_star_K`.

@@ -249,6 +249,8 @@ mod tests {
             g12: 0.75e6,
             nu12: 0.28,
             rho: 0.192e-3,
+            alpha1: 0.0,
+            alpha2: 0.0,
         };
         BTreeMap::from([("be".to_string(), m)])
     }

@@ -18,6 +18,17 @@ pub struct MaterialSpec {
     pub nu12: f64,
     /// ρ, mass density per unit volume.
     pub rho: f64,
+    /// α1, thermal expansion along the fibres (optional, 0: none).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub alpha1: f64,
+    /// α2, thermal expansion across the fibres (optional, 0: none).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub alpha2: f64,
+}
+
+/// Leaves an unset expansion coefficient out of the serialised case.
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 impl MaterialSpec {
@@ -30,7 +41,8 @@ impl MaterialSpec {
             self.g12,
             self.nu12,
             self.rho,
-        )?;
+        )?
+        .with_expansion_named(&format!("materials.{name}"), self.alpha1, self.alpha2)?;
         Ok(m)
     }
 }
@@ -47,6 +59,8 @@ mod tests {
             g12: 0.75e6,
             nu12: 0.28,
             rho: 0.192e-3,
+            alpha1: 0.0,
+            alpha2: 0.0,
         };
         assert_eq!(ok.to_material("b").unwrap().e1, 31.0e6);
         let bad = MaterialSpec { nu12: 5.0, ..ok };

@@ -15,7 +15,7 @@ pub const SHORT_KEYS: [(&str, &str); 3] = [
 ];
 
 /// Top-level case sections a dotted sweep path may start with.
-pub const SECTIONS: [&str; 8] = [
+pub const SECTIONS: [&str; 9] = [
     "materials",
     "laminate",
     "geometry",
@@ -24,6 +24,7 @@ pub const SECTIONS: [&str; 8] = [
     "aero",
     "modes",
     "shell",
+    "prestress",
 ];
 
 /// The swept keys in file order (the last varies fastest) and the quantities to minimise.

@@ -569,3 +569,140 @@ fn flow_at_an_angle_needs_a_strip_that_can_carry_it() {
     let m = err(&swept);
     assert!(m.contains("aero.flow_angle_deg must be 0 or 180"), "{m}");
 }
+
+/// The fixture plate with expanding plies and a `[prestress]` table of `lines`.
+fn prestressed(lines: &str) -> String {
+    let hot = edit(
+        PLATE,
+        "rho = 0.192e-3",
+        "rho = 0.192e-3\nalpha1 = 1.0e-6\nalpha2 = 2.0e-5",
+    );
+    format!("{hot}\n[prestress]\n{lines}\n")
+}
+
+#[test]
+fn prestress_table_and_material_expansion() {
+    let c = Case::from_toml_str(&prestressed(
+        "delta_t = 10.0\ndelta_t_gradient = 1.0\nnx = -5.0\nny = -1.0\nnxy = 2.0\nstate = \"membrane\"",
+    ))
+    .unwrap();
+    let p = c.prestress.unwrap();
+    let load = p.load();
+    assert_eq!(
+        (
+            load.delta_t,
+            load.delta_t_gradient,
+            load.nx,
+            load.ny,
+            load.nxy
+        ),
+        (10.0, 1.0, -5.0, -1.0, 2.0)
+    );
+    assert_eq!(load.state, aeroshell::prestress::PrestressState::Membrane);
+    assert_eq!(p.buckling_fraction, None);
+    let m = c.materials["boron_epoxy"]
+        .to_material("boron_epoxy")
+        .unwrap();
+    assert_eq!((m.alpha1, m.alpha2), (1.0e-6, 2.0e-5));
+    // Defaults: solved state, no load; no table, no prestress.
+    let d = Case::from_toml_str(&prestressed("")).unwrap();
+    assert_eq!(d.prestress, Some(PrestressSpec::default()));
+    assert_eq!(Case::from_toml_str(PLATE).unwrap().prestress, None);
+    // Round trip with the table and the expansion.
+    let back = Case::from_toml_str(&toml::to_string(&c).unwrap()).unwrap();
+    assert_eq!(back, c);
+    // The movable edges are edge names.
+    let s4 = edit(
+        &edit(PLATE, "edges", "edges = \"simply_supported_movable\""),
+        "x0",
+        "x0 = \"clamped_movable\"",
+    );
+    let c = Case::from_toml_str(&s4).unwrap();
+    assert_eq!(
+        c.boundary.edge(Edge::Y0),
+        Some(EdgeCondition::SimplySupportedMovable)
+    );
+    assert_eq!(
+        c.boundary.edge(Edge::X0),
+        Some(EdgeCondition::ClampedMovable)
+    );
+}
+
+#[test]
+fn prestress_errors_name_key_value_and_rule() {
+    let m = err(&prestressed("delta_tt = 1.0"));
+    assert!(m.contains("unknown field `delta_tt`"), "{m}");
+    let m = err(&prestressed("state = \"linear\""));
+    assert!(m.contains("unknown variant `linear`"), "{m}");
+    let m = err(&prestressed("nx = nan"));
+    assert_eq!(m, "prestress.nx must be finite, got NaN");
+    let m = err(&prestressed("axial_load = -1.0"));
+    assert_eq!(
+        m,
+        "prestress.axial_load must be 0 for kind = \"plate\" (give the edge resultants nx, ny, nxy), got -1"
+    );
+    let m = err(&format!("{CONE}\n[prestress]\nnx = -1.0\n"));
+    assert_eq!(
+        m,
+        "prestress.nx must be 0 for kind = \"cone\" (give axial_load and pressure), got -1"
+    );
+    let m = err(&format!("{PLATE}\n[prestress]\ndelta_t = 5.0\n"));
+    assert_eq!(
+        m,
+        "prestress.delta_t must be 0 when no material has a thermal expansion (materials.NAME.alpha1, alpha2), got 5"
+    );
+    let m = err(&prestressed("delta_t = 5.0\nbuckling_fraction = 1.0"));
+    assert!(
+        m.starts_with("prestress.buckling_fraction must be in [0, 1)") && m.ends_with("got 1"),
+        "{m}"
+    );
+    let m = err(&prestressed("buckling_fraction = 0.5"));
+    assert!(
+        m.starts_with("prestress.buckling_fraction must be used with a non-zero load"),
+        "{m}"
+    );
+    let m = err(&edit(
+        PLATE,
+        "rho = 0.192e-3",
+        "rho = 0.192e-3\nalpha1 = inf",
+    ));
+    assert_eq!(m, "materials.boron_epoxy.alpha1 must be finite, got inf");
+    let m = err(&edit(PLATE, "edges", "edges = \"simply_supported_movabl\""));
+    assert!(
+        m.contains("unknown variant `simply_supported_movabl`"),
+        "{m}"
+    );
+}
+
+#[test]
+fn prestress_keys_are_swept_by_dotted_path() {
+    let src = with_sweep(
+        &prestressed("nx = -1.0"),
+        "\"prestress.delta_t\" = [0.0, 2.5]\n\"prestress.buckling_fraction\" = [0.1, 0.5]",
+    );
+    let pts = plan(&Case::from_toml_str(&src).unwrap()).unwrap();
+    assert_eq!(pts.len(), 4);
+    let p = pts[3].case.prestress.unwrap();
+    assert_eq!(
+        (p.delta_t, p.nx, p.buckling_fraction),
+        (2.5, -1.0, Some(0.5))
+    );
+    assert_eq!(pts[3].param("prestress.delta_t"), Some(2.5));
+    // Without a [prestress] table the sweep makes one.
+    let hot = edit(PLATE, "rho = 0.192e-3", "rho = 0.192e-3\nalpha1 = 1.0e-6");
+    let pts =
+        plan(&Case::from_toml_str(&with_sweep(&hot, "\"prestress.delta_t\" = [1, 2]")).unwrap())
+            .unwrap();
+    assert_eq!(pts[1].case.prestress.unwrap().delta_t, 2.0);
+    // A swept value is checked like a written one.
+    let m = err(&with_sweep(
+        &prestressed("nx = -1.0"),
+        "\"prestress.buckling_fraction\" = [0.5, 2.0]",
+    ));
+    assert!(
+        m.starts_with("prestress.buckling_fraction must be in [0, 1)"),
+        "{m}"
+    );
+    let m = err(&with_sweep(&prestressed(""), "\"prestress.delta\" = [1.0]"));
+    assert!(m.contains("unknown field `delta`"), "{m}");
+}

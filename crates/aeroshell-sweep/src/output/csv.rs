@@ -5,7 +5,7 @@ use crate::record::PointRecord;
 use crate::results::RunOutput;
 
 /// Result columns after the swept keys.
-const COLUMNS: [&str; 34] = [
+const COLUMNS: [&str; 36] = [
     "status",
     "beta_cr",
     "omega_cr_rad_s",
@@ -38,6 +38,8 @@ const COLUMNS: [&str; 34] = [
     "boundary",
     "mesh_nx",
     "mesh_ny",
+    "buckling_factor",
+    "delta_t_cr",
     "frequencies_rad_s",
     "frequency_star",
 ];
@@ -101,6 +103,8 @@ fn row(p: &PointRecord) -> Vec<String> {
         p.boundary.joined(),
         p.mesh_nx.to_string(),
         p.mesh_ny.to_string(),
+        opt(p.buckling_factor),
+        opt(p.delta_t_cr),
         list(p.frequencies_rad_s.as_deref()),
         list(p.frequency_star.as_deref()),
     ]);

@@ -304,6 +304,10 @@ struct RecordLine {
     lambda_g: Option<Exact>,
     omega_g_rad_s: Option<Exact>,
     undamped_beta_cr: Option<Exact>,
+    #[serde(default)]
+    buckling_factor: Option<Exact>,
+    #[serde(default)]
+    delta_t_cr: Option<Exact>,
     humps: Option<Vec<CoalescenceLine>>,
     warnings: Vec<String>,
     coalescences: Option<Vec<CoalescenceLine>>,
@@ -372,6 +376,8 @@ impl RecordLine {
             lambda_g: opt(self.lambda_g),
             omega_g_rad_s: opt(self.omega_g_rad_s),
             undamped_beta_cr: opt(self.undamped_beta_cr),
+            buckling_factor: opt(self.buckling_factor),
+            delta_t_cr: opt(self.delta_t_cr),
             humps: self.humps.map(|v| v.into_iter().map(Into::into).collect()),
             warnings: self.warnings,
             coalescences: self
@@ -469,6 +475,8 @@ mod tests {
             lambda_g: None,
             omega_g_rad_s: Some(3.0),
             undamped_beta_cr: Some(1.0),
+            buckling_factor: Some(2.0 / 3.0),
+            delta_t_cr: None,
             humps: Some(vec![CoalescenceRecord {
                 modes: [1, 2],
                 beta_onset: 1.1,
