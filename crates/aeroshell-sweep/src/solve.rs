@@ -218,7 +218,8 @@ type Buckled<'a> = &'a Option<Result<BucklingSummary, String>>;
 fn with_prestress(record: &mut PointRecord, m: &Model, buckling: Buckled<'_>) {
     match buckling {
         Some(Ok(b)) => {
-            record.buckling_factor = Some(b.factor);
+            // (none for a prestress scaled to nothing: buckling_fraction = 0)
+            record.buckling_factor = Some(b.factor).filter(|f| f.is_finite());
             record.delta_t_cr = b.delta_t_cr;
         }
         Some(Err(why)) => record

@@ -1,11 +1,12 @@
-//! Every `cases/*.toml` (one per example of the seed paper, see `cases/README.md`) parses,
-//! validates and expands to the number of points its sweep promises. No analysis is run.
+//! Every `cases/*.toml` (one per example of the seed paper, and the prestress cases beyond it;
+//! see `cases/README.md`) parses, validates and expands to the number of points its sweep
+//! promises. No analysis is run.
 
 use aeroshell_sweep::{Case, load_case, plan};
 use std::path::{Path, PathBuf};
 
 /// Each case file and the number of points its sweep expands to.
-const CASES: [(&str, usize); 29] = [
+const CASES: [(&str, usize); 30] = [
     ("table2_boron_clamped_0090_2s.toml", 1),
     ("table2_boron_clamped_0090.toml", 1),
     ("fig01_unidirectional_theta_ss.toml", 13),
@@ -35,16 +36,19 @@ const CASES: [(&str, usize); 29] = [
     ("fig17_spherical_panel_pm45_coalescence.toml", 1),
     ("fig18_cylindrical_panel_flow_angle.toml", 5),
     ("fig19_spherical_panel_flow_angle.toml", 5),
+    ("thermal_plate_ss_immovable.toml", 6),
 ];
 
 /// The cases that carry `[expected]` (the seed's printed values: Tables 2, 4, Figs. 6–7;
-/// Table 5's printed frequencies are inconsistent with its stated data, see the files).
-const WITH_EXPECTED: [&str; 5] = [
+/// Table 5's printed frequencies are inconsistent with its stated data, see the files),
+/// and the prestress cases beyond the seed where a closed form gives the value.
+const WITH_EXPECTED: [&str; 6] = [
     "table2_boron_clamped_0090_2s.toml",
     "table2_boron_clamped_0090.toml",
     "fig06_cylinder_isotropic_nscan.toml",
     "fig07_cylinder_quasi_iso_nscan.toml",
     "table4_cone_isotropic_n4_7.toml",
+    "thermal_plate_ss_immovable.toml",
 ];
 
 fn cases_dir() -> PathBuf {
@@ -110,9 +114,10 @@ fn every_case_starts_with_its_description() {
         let src = std::fs::read_to_string(cases_dir().join(name)).expect("readable");
         let head: Vec<&str> = src.lines().take_while(|l| l.starts_with('#')).collect();
         assert!(
-            head.len() >= 5 && head[0].starts_with("# Seed "),
+            head.len() >= 5
+                && (head[0].starts_with("# Seed ") || head[0].starts_with("# Beyond the seed")),
             "{name}: should open with `# Seed …` comment lines (what it reproduces, what the seed \
-             reports, assumptions)"
+             reports, assumptions), or `# Beyond the seed …` (what it shows, its assumptions)"
         );
         assert!(!load(name).title.trim().is_empty(), "{name}: title");
     }

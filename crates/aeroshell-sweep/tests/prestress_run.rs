@@ -1,6 +1,7 @@
 //! A prestressed case through the runner: a heated simply supported immovable isotropic
 //! square plate (a = 10, h = 0.1, E = 1e7, ν = 0.3, α = 1.2e-5; ΔT_cr = 2π² D (1 − ν)/
-//! (E α h a²) = 10.544), swept over ΔT up to 0.9 ΔT_cr and over `prestress.delta_t` and `prestress.buckling_fraction`.
+//! (E α h a²) = 10.544), swept over `prestress.delta_t` up to 0.9 ΔT_cr, and scaled by
+//! `prestress.buckling_fraction`.
 //! Each point's flutter boundary is the core's `Model::prestressed(...).flutter(...)` on
 //! the same inputs, its `buckling_factor` and `delta_t_cr` the core's buckling.
 
