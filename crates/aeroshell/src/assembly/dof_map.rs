@@ -49,6 +49,11 @@ impl DofMap {
                 }
             }
         }
+        Self::numbering(fixed)
+    }
+
+    /// Equations for the slots not `fixed`, in slot order.
+    fn numbering(fixed: Vec<bool>) -> Self {
         let mut free = 0;
         let map = fixed
             .into_iter()
@@ -69,17 +74,7 @@ impl DofMap {
         for &(node, slot) in points {
             fixed[node * NODE_DOFS + slot] = true;
         }
-        let mut free = 0;
-        let map = fixed
-            .into_iter()
-            .map(|f| {
-                (!f).then(|| {
-                    free += 1;
-                    free - 1
-                })
-            })
-            .collect();
-        Self { map, free }
+        Self::numbering(fixed)
     }
 
     /// Number of free DOFs (equations).
