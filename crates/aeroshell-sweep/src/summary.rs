@@ -84,8 +84,8 @@ pub fn summary(out: &RunOutput) -> String {
         s += "~ β_g not converged in the mesh (see mesh_history)\n";
     }
     if out.points.iter().any(|p| !p.warnings.is_empty()) {
-        s += "! see the point's warnings (a hump near the structural damping g, or a pair \
-              complex from beta = 0+)\n";
+        s += "! see the point's warnings (a hump near the structural damping g, a pair \
+              complex from beta = 0+, or a note on the prestress)\n";
     }
     if divergence {
         s += "div lambda: static divergence (a real ω² through zero), reported beside β_cr \

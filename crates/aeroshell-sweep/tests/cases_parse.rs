@@ -6,7 +6,7 @@ use aeroshell_sweep::{Case, load_case, plan};
 use std::path::{Path, PathBuf};
 
 /// Each case file and the number of points its sweep expands to.
-const CASES: [(&str, usize); 30] = [
+const CASES: [(&str, usize); 31] = [
     ("table2_boron_clamped_0090_2s.toml", 1),
     ("table2_boron_clamped_0090.toml", 1),
     ("fig01_unidirectional_theta_ss.toml", 13),
@@ -37,6 +37,7 @@ const CASES: [(&str, usize); 30] = [
     ("fig18_cylindrical_panel_flow_angle.toml", 5),
     ("fig19_spherical_panel_flow_angle.toml", 5),
     ("thermal_plate_ss_immovable.toml", 6),
+    ("thermal_cylindrical_panel_0090s.toml", 5),
 ];
 
 /// The cases that carry `[expected]` (the seed's printed values: Tables 2, 4, Figs. 6–7;
