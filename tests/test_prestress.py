@@ -50,3 +50,31 @@ def test_prestress_errors_name_key_value_and_rule() -> None:
         ae.Case.from_dict(heated_plate(delta_t=1.0, buckling_fraction=1.5))
     with pytest.raises(ae.AeroshellError, match="below the buckling load"):
         ae.Case.from_dict(heated_plate(delta_t=12.0)).model()
+
+
+def s4_plate() -> ae.Model:
+    alu = ae.Material.isotropic(1.0e7, 0.3, 2.5e-4)
+    lam = ae.Laminate.single(alu, 0.1)
+    return ae.Model(ae.Plate(10.0, 10.0), lam, ae.BoundaryConditions("simply_supported_movable"), nx=8, ny=8)
+
+
+def test_model_buckling_and_prestressed_flutter() -> None:
+    """The S4 isotropic square plate in uniaxial compression: k = N_cr b²/(π² D) = 4
+    (the core's test: 1.6e-5 on 8 × 8); compression lowers λ_cr, and a prestressed model
+    pickles with its prestress."""
+    import pickle
+
+    d = 1.0e7 * 0.1**3 / (12 * (1 - 0.3**2))
+    model = s4_plate()
+    b = model.buckling(nx=-1.0, count=2)
+    assert b.factors[0] * 100.0 / (math.pi**2 * d) == pytest.approx(4.0, rel=1e-4)
+    assert b.modes.shape == (model.dofs, 2) and b.delta_t_cr is None and b.warnings == []
+    ncr = float(b.factors[0])
+    cold = model.flutter(converge=False).beta_cr
+    hot = model.prestressed(nx=-0.6 * ncr)
+    loaded = hot.flutter(converge=False).beta_cr
+    assert cold is not None and loaded is not None and loaded < cold
+    back = pickle.loads(pickle.dumps(hot))
+    assert back.flutter(converge=False).beta_cr == pytest.approx(loaded, rel=1e-12)
+    with pytest.raises(ae.InputError, match="below the buckling load"):
+        model.prestressed(nx=-1.1 * ncr)

@@ -168,6 +168,29 @@ class Model:
     @property
     def reference_length(self) -> float: ...
     def modes(self, count: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+    def prestressed(
+        self,
+        delta_t: float = 0.0,
+        delta_t_gradient: float = 0.0,
+        nx: float = 0.0,
+        ny: float = 0.0,
+        nxy: float = 0.0,
+        axial_load: float = 0.0,
+        pressure: float = 0.0,
+        state: str = "solved",
+    ) -> Model: ...
+    def buckling(
+        self,
+        delta_t: float = 0.0,
+        delta_t_gradient: float = 0.0,
+        nx: float = 0.0,
+        ny: float = 0.0,
+        nxy: float = 0.0,
+        axial_load: float = 0.0,
+        pressure: float = 0.0,
+        state: str = "solved",
+        count: int = 4,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], float | None, list[str]]: ...
     def stiffness(self) -> _Csc: ...
     def mass(self) -> _Csc: ...
     def aero_operators(self) -> list[tuple[str, _Csc]]: ...

@@ -21,7 +21,9 @@ __all__ = [
     "SphericalPanel",
 ]
 
-EdgeName = Literal["clamped", "simply_supported", "simply_supported_immovable", "free"]
+EdgeName = Literal[
+    "clamped", "simply_supported", "simply_supported_immovable", "simply_supported_movable", "clamped_movable", "free"
+]
 
 
 class _Surface:
@@ -134,7 +136,9 @@ class BoundaryConditions:
     use only the ends x0, x1).
 
     clamped: u = v = w = ∂w/∂n = 0; simply_supported: w = 0 and the tangential in-plane
-    displacement = 0 (S2); simply_supported_immovable: u = v = w = 0 (S1); free: nothing.
+    displacement = 0 (S2); simply_supported_immovable: u = v = w = 0 (S1);
+    simply_supported_movable: w = 0, in-plane free (S4; point supports hold the rigid
+    in-plane motion); clamped_movable: w = ∂w/∂n = 0, in-plane free; free: nothing.
     """
 
     edges: EdgeName | None = "clamped"

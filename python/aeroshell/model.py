@@ -20,7 +20,7 @@ from .flutter import FlutterResult
 from .geometry import BoundaryConditions, Geometry, geometry_from_native
 from .laminate import Laminate
 
-__all__ = ["Case", "CaseLike", "CircumferentialModel", "Matrices", "Model"]
+__all__ = ["Buckling", "Case", "CaseLike", "CircumferentialModel", "Matrices", "Model"]
 
 CircumferentialModel = Literal[
     "harmonic", "harmonic_standing", "harmonic_pair", "symmetric_strip", "cyclic_strip", "full"
@@ -148,6 +148,24 @@ class Case:
     __hash__ = None  # type: ignore[assignment]
 
 
+class Buckling(NamedTuple):
+    """Linear buckling of a prestress (:meth:`Model.buckling`)."""
+
+    factors: NDArray[np.float64]
+    """μ ascending: μ times the prestress buckles the structure."""
+    modes: NDArray[np.float64]
+    """Buckling modes, dofs × len(factors), K-normalised."""
+    delta_t_cr: float | None
+    """μ₁ ΔT, the temperature change at buckling (None without one)."""
+    warnings: list[str]
+    """Where the factor is only an estimate (curvature, a thermal moment, B ≠ 0)."""
+
+
+def _prestressed(base: Model, loads: dict[str, Any]) -> Model:
+    """Unpickles a prestressed model: ``base`` prestressed by ``loads``."""
+    return base.prestressed(**loads)
+
+
 class Model:
     """A structure: ``geometry`` made of ``laminate``, held by ``boundary``, meshed with
     ``nx`` × ``ny`` elements (``None``: converged defaults). Cylinders and cones need ``n``,
@@ -173,6 +191,10 @@ class Model:
 
     A model pickles as its inputs and is rebuilt on unpickling.
     """
+
+    _base: Model | None = None
+    """The structure without prestress of a :meth:`prestressed` model."""
+    _loads: dict[str, Any]
 
     def __init__(
         self,
@@ -212,6 +234,8 @@ class Model:
 
     # -- pickling: the inputs, rebuilt on load
     def __reduce__(self) -> tuple[Any, ...]:
+        if self._base is not None:
+            return (_prestressed, (self._base, self._loads))
         if self._case is not None:
             return (Model.from_case, (self._case,))
         return (Model, self._args)
@@ -306,6 +330,58 @@ class Model:
         """The lowest ``count`` natural modes: circular frequencies (rad/s, ascending) and
         M-orthonormal shapes (dofs × count)."""
         return self._model.modes(count)
+
+    def prestressed(
+        self,
+        delta_t: float = 0.0,
+        delta_t_gradient: float = 0.0,
+        nx: float = 0.0,
+        ny: float = 0.0,
+        nxy: float = 0.0,
+        axial_load: float = 0.0,
+        pressure: float = 0.0,
+        state: Literal["solved", "membrane"] = "solved",
+    ) -> Model:
+        """This structure prestressed (stiffness K + K_G): a temperature change
+        ``delta_t`` (with ``delta_t_gradient`` through the thickness; the plies need a
+        thermal expansion), edge resultants ``nx``, ``ny``, ``nxy`` (plates and panels,
+        compression negative, x along α1), ``axial_load`` and external ``pressure``
+        (cylinders and cones). ``state``: ``"solved"`` (a static solve on this mesh and
+        its edges) or ``"membrane"`` (the uniform membrane state). Every analysis of the
+        returned model includes the prestress; a load at or beyond buckling raises
+        :class:`~aeroshell.InputError`."""
+        loads: dict[str, Any] = dict(
+            delta_t=delta_t, delta_t_gradient=delta_t_gradient, nx=nx, ny=ny, nxy=nxy,
+            axial_load=axial_load, pressure=pressure, state=state,
+        )
+        base = self._base or self
+        m = Model.__new__(Model)
+        m._args = base._args
+        m._case = base._case
+        m._model = base._model.prestressed(**loads)
+        m._base = base
+        m._loads = loads
+        return m
+
+    def buckling(
+        self,
+        delta_t: float = 0.0,
+        delta_t_gradient: float = 0.0,
+        nx: float = 0.0,
+        ny: float = 0.0,
+        nxy: float = 0.0,
+        axial_load: float = 0.0,
+        pressure: float = 0.0,
+        state: Literal["solved", "membrane"] = "solved",
+        count: int = 4,
+    ) -> Buckling:
+        """The lowest ``count`` linear buckling factors μ of the loads (as in
+        :meth:`prestressed`) on this structure without prestress: μ times the loads
+        buckles it. A load without compression raises :class:`~aeroshell.InputError`."""
+        factors, modes, dtcr, warnings = self._model.buckling(
+            delta_t, delta_t_gradient, nx, ny, nxy, axial_load, pressure, state, count
+        )
+        return Buckling(factors, modes, dtcr, warnings)
 
     def flutter(
         self,

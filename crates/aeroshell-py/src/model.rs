@@ -7,6 +7,7 @@ use crate::laminate::PyLaminate;
 use aeroshell::aero::flow_stiffness;
 use aeroshell::eigen::EigenOptions;
 use aeroshell::element::NODE_DOFS;
+use aeroshell::prestress::{BucklingOptions, Prestress, PrestressState};
 use aeroshell::{CircumferentialModel, Model, ModelOptions};
 use faer::sparse::SparseColMat;
 use numpy::ndarray::{Array2, ShapeBuilder};
@@ -24,6 +25,29 @@ pub(crate) type Csc<'py> = (
 
 /// Natural frequencies and mode shapes as numpy arrays.
 type ModesOut<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>);
+
+/// Buckling factors, modes, ΔT_cr and warnings.
+type BucklingOut<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray2<f64>>,
+    Option<f64>,
+    Vec<String>,
+);
+
+/// The core prestress of the loads (delta_t, delta_t_gradient, nx, ny, nxy, axial_load,
+/// pressure) in the state named `state`.
+fn prestress(v: [f64; 7], state: &str) -> Result<Prestress, Error> {
+    Ok(Prestress {
+        delta_t: v[0],
+        delta_t_gradient: v[1],
+        nx: v[2],
+        ny: v[3],
+        nxy: v[4],
+        axial_load: v[5],
+        pressure: v[6],
+        state: PrestressState::parse("prestress.state", state)?,
+    })
+}
 
 pub(crate) fn csc<'py>(py: Python<'py>, a: &SparseColMat<usize, f64>) -> Csc<'py> {
     let s = a.symbolic();
@@ -201,6 +225,72 @@ impl PyModel {
         Ok((
             modes.frequencies().into_pyarray(py),
             shapes.into_pyarray(py),
+        ))
+    }
+
+    /// This structure prestressed by the loads (core `Prestress`, compression negative,
+    /// x along α1; `state` "solved" or "membrane"): stiffness K + K_G. Refused at or
+    /// beyond buckling.
+    #[pyo3(signature = (delta_t = 0.0, delta_t_gradient = 0.0, nx = 0.0, ny = 0.0, nxy = 0.0, axial_load = 0.0, pressure = 0.0, state = "solved"))]
+    #[allow(clippy::too_many_arguments)]
+    fn prestressed(
+        &self,
+        py: Python<'_>,
+        delta_t: f64,
+        delta_t_gradient: f64,
+        nx: f64,
+        ny: f64,
+        nxy: f64,
+        axial_load: f64,
+        pressure: f64,
+        state: &str,
+    ) -> PyResultA<Self> {
+        let load = prestress(
+            [delta_t, delta_t_gradient, nx, ny, nxy, axial_load, pressure],
+            state,
+        )?;
+        Ok(Self(run(py, || self.0.prestressed(&load))?))
+    }
+
+    /// The lowest `count` buckling factors μ of the loads (as `prestressed`) on this
+    /// structure without prestress: (factors, K-normalised modes dofs × count, ΔT_cr or
+    /// None, warnings).
+    #[pyo3(signature = (delta_t = 0.0, delta_t_gradient = 0.0, nx = 0.0, ny = 0.0, nxy = 0.0, axial_load = 0.0, pressure = 0.0, state = "solved", count = 4))]
+    #[allow(clippy::too_many_arguments)]
+    fn buckling<'py>(
+        &self,
+        py: Python<'py>,
+        delta_t: f64,
+        delta_t_gradient: f64,
+        nx: f64,
+        ny: f64,
+        nxy: f64,
+        axial_load: f64,
+        pressure: f64,
+        state: &str,
+        count: usize,
+    ) -> PyResultA<BucklingOut<'py>> {
+        let load = prestress(
+            [delta_t, delta_t_gradient, nx, ny, nxy, axial_load, pressure],
+            state,
+        )?;
+        let opts = BucklingOptions {
+            count,
+            eigen: EigenOptions::default(),
+        };
+        let b = run(py, || self.0.buckling(&load, &opts))?;
+        let v = &b.modes;
+        let (r, c) = (v.nrows(), v.ncols());
+        let col_major: Vec<f64> = (0..c)
+            .flat_map(|j| (0..r).map(move |i| v[(i, j)]))
+            .collect();
+        let shapes = Array2::from_shape_vec((r, c).f(), col_major)
+            .map_err(|e| Error::Internal(e.to_string()))?;
+        Ok((
+            b.factors.clone().into_pyarray(py),
+            shapes.into_pyarray(py),
+            b.delta_t_cr,
+            b.warnings.clone(),
         ))
     }
 
