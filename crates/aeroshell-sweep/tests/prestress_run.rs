@@ -133,9 +133,15 @@ fn heated_plate_flutter_falls_as_the_core_says() {
 
 #[test]
 fn buckling_fraction_scales_the_load_to_buckling() {
-    let src = format!("{CASE}delta_t = 1.0\nbuckling_fraction = 0.5\n");
+    let src =
+        format!("{CASE}delta_t = 1.0\n[sweep]\n\"prestress.buckling_fraction\" = [0.0, 0.5]\n");
     let out = run_case(&Case::from_toml_str(&src).unwrap(), &opts()).unwrap();
-    let p = &out.points[0];
+    // A fraction 0 is the unstressed plate: ΔT_cr known, no factor of a zero load.
+    let z = &out.points[0];
+    assert_eq!((z.status.as_str(), z.buckling_factor), ("ok", None));
+    assert_eq!(z.delta_t_cr, out.points[1].delta_t_cr);
+    assert_eq!(z.beta_cr, Some(core_beta_cr(0.0)));
+    let p = &out.points[1];
     assert_eq!(p.status, "ok");
     assert!(rel(p.buckling_factor.unwrap(), 2.0) < 1e-15);
     let dtcr = p.delta_t_cr.unwrap();
