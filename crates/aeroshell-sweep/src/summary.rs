@@ -1,8 +1,9 @@
 //! The summary table printed by `sweep`: one line per point with its swept values,
 //! β*_cr, β*_g, λ_cr, ω*_cr, the coalescing modes (starred when β_g did not converge in
 //! the mode count, marked ~ when the mesh check did not converge, ! when the point has
-//! warnings), λ of static divergence where any point has one, and the status; then the
-//! circumferential model of a shell's points and the critical points.
+//! warnings), λ of static divergence and the prestress's buckling factor where any point
+//! has one, and the status; then the circumferential model of a shell's points and the
+//! critical points.
 
 use crate::results::RunOutput;
 use std::fmt::Write;
@@ -28,6 +29,11 @@ pub fn summary(out: &RunOutput) -> String {
     let divergence = out.points.iter().any(|p| p.divergence.is_some());
     if divergence {
         head.push("div lambda".into());
+    }
+    // The buckling factor of a prestress likewise.
+    let buckling = out.points.iter().any(|p| p.buckling_factor.is_some());
+    if buckling {
+        head.push("buckling".into());
     }
     head.push("status".into());
     let rows: Vec<Vec<String>> = out
@@ -55,6 +61,9 @@ pub fn summary(out: &RunOutput) -> String {
             r.push(pair.unwrap_or_else(|| "-".into()) + star + mesh + warn);
             if divergence {
                 r.push(num(p.divergence.as_ref().map(|d| d.lambda)));
+            }
+            if buckling {
+                r.push(num(p.buckling_factor));
             }
             r.push(p.status.lines().next().unwrap_or_default().to_string());
             r
@@ -172,5 +181,32 @@ mod tests {
             "{text}"
         );
         assert!(!summary(&out(&[None])).contains("circumferential model"));
+    }
+}
+
+#[cfg(test)]
+mod buckling_tests {
+    use super::*;
+    use crate::record::tests::blank;
+
+    /// The buckling factor gets a column only where some point has one.
+    #[test]
+    fn buckling_column_only_with_a_prestress() {
+        let out = |factor: Option<f64>| RunOutput {
+            case_json: serde_json::Value::Null,
+            points: vec![{
+                let mut r = blank(0, &[]);
+                r.buckling_factor = factor;
+                r
+            }],
+            critical: Vec::new(),
+            sweep_keys: Vec::new(),
+            details: Vec::new(),
+        };
+        let with = summary(&out(Some(2.5)));
+        let head = with.lines().next().unwrap();
+        assert!(head.contains("buckling"), "{with}");
+        assert!(with.lines().nth(1).unwrap().contains("2.5000"), "{with}");
+        assert!(!summary(&out(None)).contains("buckling"));
     }
 }
