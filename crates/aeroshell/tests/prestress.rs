@@ -341,7 +341,7 @@ fn prestressed_frequencies_match_navier() {
 /// against the reference crate's plate Ritz (p = 10) with its own geometric stiffness:
 /// compression on S4 edges, heating on S1 (immovable) edges, where the solved state is
 /// the uniform N = −N_T, so that the Ritz carries the same state. λ_cr falls from 512.6
-/// to ≈ 220 (compression) and ≈ 120 (heating) at 0.9. The FE on 8 × 8 with its
+/// to ≈ 220 (compression) and ≈ 359 (heating) at 0.9. The FE on 8 × 8 with its
 /// converged mode count stays within 5.4e-4 of the Ritz at every level (the unstressed
 /// plate's mesh error, −5.4e-4, shrinks as the coalescing modes soften); asserted 1e-3.
 #[test]
