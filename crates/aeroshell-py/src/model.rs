@@ -73,10 +73,6 @@ pub(crate) fn circumferential(name: &str) -> Result<CircumferentialModel, Error>
     )?)
 }
 
-pub(crate) fn circumferential_name(c: CircumferentialModel) -> &'static str {
-    c.name()
-}
-
 /// A structure ready for `modes()` and `flutter()`.
 #[pyclass(name = "Model", module = "aeroshell._native", frozen)]
 pub struct PyModel(pub(crate) Model);
@@ -159,10 +155,7 @@ impl PyModel {
         d.set_item("nx", o.nx)?;
         d.set_item("ny", o.ny)?;
         d.set_item("n", o.n)?;
-        d.set_item(
-            "circumferential_model",
-            circumferential_name(o.circumferential),
-        )?;
+        d.set_item("circumferential_model", o.circumferential.name())?;
         d.set_item("quadrature", o.quadrature)?;
         Ok(d)
     }

@@ -30,7 +30,7 @@ pub use flutter::FlutterSpec;
 pub use geometry::{GeometryKind, GeometrySpec};
 pub use laminate::{LaminateSpec, PlySpec};
 pub use material::MaterialSpec;
-pub use model::{MeshSpec, ModesSpec, ShellSpec, circumferential_name};
+pub use model::{MeshSpec, ModesSpec, ShellSpec};
 pub use plan::{Point, minimize_groups, plan};
 pub use prestress::PrestressSpec;
 pub use sweep::{
@@ -241,7 +241,7 @@ impl Case {
     /// that carries that flow. [`plan()`] also writes `harmonic_pair` into every such
     /// point of a sweep whose flow angles are not all along the generator.
     pub fn circumferential_model(&self) -> CircumferentialModel {
-        self.resolved_model(!along_generator(self.aero.flow_angle_deg))
+        self.resolved_model(!aeroshell::model::along_generator(self.aero.flow_angle_deg))
     }
 
     /// [`Case::circumferential_model`] when some analysis of the case (`off_axis`) has
@@ -274,12 +274,6 @@ impl Case {
             message: e.to_string(),
         })
     }
-}
-
-/// Flow along the generator (ψ = 0 or 180°), the only flow a standing family carries
-/// ([`CircumferentialModel::takes_flow_angle`]).
-pub(crate) fn along_generator(flow_angle_deg: f64) -> bool {
-    CircumferentialModel::HarmonicStanding.takes_flow_angle(flow_angle_deg)
 }
 
 #[cfg(test)]

@@ -87,7 +87,7 @@ fn setup(point: &Point, integer: &[String]) -> PointSetup {
             .edge(e)
             .map_or("free".to_string(), |c| c.name().to_string())
     };
-    use crate::case::{CircumferentialModel::SymmetricStrip, Edge, circumferential_name};
+    use crate::case::{CircumferentialModel::SymmetricStrip, Edge};
     let side = |e| match (revolution, circ) {
         (false, _) => edge(e),
         (true, SymmetricStrip) => "symmetry".to_string(),
@@ -106,7 +106,7 @@ fn setup(point: &Point, integer: &[String]) -> PointSetup {
         index: point.index,
         params,
         scales: case.laminate().ok().map(|l| Scales::of(case, &l)),
-        circumferential_model: revolution.then(|| circumferential_name(circ).to_string()),
+        circumferential_model: revolution.then(|| circ.name().to_string()),
         boundary: BoundaryNames {
             x0: edge(Edge::X0),
             x1: edge(Edge::X1),

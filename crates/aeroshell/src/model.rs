@@ -156,7 +156,7 @@ impl CircumferentialModel {
     /// ([`Model::takes_flow_angle`]).
     pub fn takes_flow_angle(self, flow_angle_deg: f64) -> bool {
         !matches!(self, Self::SymmetricStrip | Self::HarmonicStanding)
-            || flow_angle_deg.to_radians().sin().abs() <= 1e-12
+            || along_generator(flow_angle_deg)
     }
 
     /// True for the ring models (one element row along the generator, the harmonic exact).
@@ -203,6 +203,12 @@ impl CircumferentialModel {
             Self::HarmonicPair => "harmonic_pair",
         }
     }
+}
+
+/// Flow along the generator: ψ = 0 or 180° (to round-off of the angle), the only flow a
+/// standing family carries.
+pub fn along_generator(flow_angle_deg: f64) -> bool {
+    flow_angle_deg.to_radians().sin().abs() <= 1e-12
 }
 
 /// Ring elements along the generator by default ([`ModelOptions::default_mesh`]).
@@ -693,12 +699,9 @@ impl Model {
     /// Whether this model carries flow at `flow_angle_deg` to the generator: a symmetric
     /// strip and a one-family ring only along it ([`CircumferentialModel::takes_flow_angle`]).
     pub fn takes_flow_angle(&self, flow_angle_deg: f64) -> bool {
-        !self.geometry.is_revolution()
-            || (self
-                .options
-                .circumferential
-                .takes_flow_angle(flow_angle_deg)
-                && (!self.standing || flow_angle_deg.to_radians().sin().abs() <= 1e-12))
+        let one_family =
+            self.standing || self.options.circumferential == CircumferentialModel::SymmetricStrip;
+        !self.geometry.is_revolution() || !one_family || along_generator(flow_angle_deg)
     }
 
     /// True for a ring of one standing family (u, w ∝ cos nθ, v ∝ sin nθ).

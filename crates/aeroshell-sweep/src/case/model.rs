@@ -66,11 +66,6 @@ impl ModesSpec {
     }
 }
 
-/// The case-file name of a circumferential model (its serialized name).
-pub fn circumferential_name(m: CircumferentialModel) -> &'static str {
-    m.name()
-}
-
 /// Shells of revolution only.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -116,17 +111,13 @@ impl ShellSpec {
             absent("shell.n", self.n, &why)?;
             return absent(
                 "shell.circumferential_model",
-                self.circumferential_model
-                    .map(|m| quoted(circumferential_name(m))),
+                self.circumferential_model.map(|m| quoted(m.name())),
                 &why,
             );
         }
         at_least("shell.n", self.n, 1)?;
         let model = self.model();
-        let why = format!(
-            "for circumferential_model = \"{}\"",
-            circumferential_name(model)
-        );
+        let why = format!("for circumferential_model = \"{}\"", model.name());
         match model {
             CircumferentialModel::Full => absent(
                 "shell.n",

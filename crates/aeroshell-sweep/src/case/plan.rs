@@ -58,10 +58,12 @@ pub fn plan(case: &Case) -> Result<Vec<Point>, CaseError> {
     // Flow at an angle anywhere in the case: its `harmonic` points on mirror-symmetric
     // walls are all solved as the pair of families ([`Case::circumferential_model`]), so
     // that every flow angle of the sweep sees the same model.
-    let off_axis = !super::along_generator(base.aero.flow_angle_deg)
+    let off_axis = !aeroshell::model::along_generator(base.aero.flow_angle_deg)
         || axes.iter().any(|(a, values)| {
             a.target() == "aero.flow_angle_deg"
-                && values.iter().any(|v| !super::along_generator(v.as_f64()))
+                && values
+                    .iter()
+                    .any(|v| !aeroshell::model::along_generator(v.as_f64()))
         });
     let table = base.to_table()?;
     // Each value alone first, so that a value the case cannot read is blamed on its key.
