@@ -12,11 +12,10 @@
 //! K_G,ij = ∫ [N11 g1i g1j + N22 g2i g2j + N12 (g1i g2j + g2i g1j)] dA, gk = ∂kN/Ak.
 //! It is linear in N: the K_G of μ N is μ K_G.
 
-use super::ring::{ring_dof, ring_jets};
+use super::ring::{for_each_ring_point, ring_dof};
 use super::{ELEMENT_DOFS, FIELD_W, Jet, Rect, dof, gauss_legendre, shape_jets};
 use crate::surface::Surface;
 use nalgebra::SMatrix;
-use std::f64::consts::PI;
 
 /// The 16 × 16 (or 8 × 8 on a ring) w–w block of K_G at one point, added with weight `w`.
 fn add_point<const D: usize>(
@@ -87,18 +86,10 @@ pub fn ring_geometric_matrix(
     order: usize,
     resultants: impl Fn(usize) -> [f64; 3],
 ) -> Box<SMatrix<f64, ELEMENT_DOFS, ELEMENT_DOFS>> {
-    let h = rect.a1_1 - rect.a1_0;
     let mut kg8 = SMatrix::<f64, 8, 8>::zeros();
-    for (p, &(xi, wx)) in gauss_legendre(order).iter().enumerate() {
-        let s = rect.a1_0 + 0.5 * (xi + 1.0) * h;
-        let met = surface.metric(s, 0.0);
-        let w = PI * wx * 0.5 * h * met.a1 * met.a2;
-        let nres = resultants(p);
-        for station in [false, true] {
-            let jets = ring_jets(xi, h, n, station);
-            add_point(&mut kg8, &jets, met.a1, met.a2, nres, w);
-        }
-    }
+    for_each_ring_point(surface, rect, n, order, |p, met, w, jets| {
+        add_point(&mut kg8, jets, met.a1, met.a2, resultants(p), w);
+    });
     let mut kg = Box::new(SMatrix::<f64, ELEMENT_DOFS, ELEMENT_DOFS>::zeros());
     for i in 0..8 {
         for j in 0..8 {
@@ -112,6 +103,7 @@ pub fn ring_geometric_matrix(
 mod tests {
     use super::*;
     use crate::surface::{Cylinder, Plate};
+    use std::f64::consts::PI;
 
     /// On a plate under uniform N11 the energy of w = x² (nodal data exact: w, ∂1w = 2x)
     /// is ½ N11 ∫ (2x)² dA = ½ N11 · 4 h1³/3 · h2 over [0, h1] × [0, h2].

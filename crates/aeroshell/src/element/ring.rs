@@ -28,7 +28,7 @@ use super::shell::ElementMatrices;
 use super::{
     ELEMENT_DOFS, FIELD_U, FIELD_V, FIELD_W, Jet, Rect, dof, gauss_legendre, hermite::hermite_1d,
 };
-use crate::surface::Surface;
+use crate::surface::{Metric, Surface};
 use nalgebra::{Matrix6, SMatrix};
 use std::f64::consts::PI;
 
@@ -68,6 +68,28 @@ pub(super) fn ring_jets(xi: f64, h: f64, n: usize, sin_station: bool) -> [Jet; 8
     })
 }
 
+/// The ring's quadrature on the generator interval of `rect`: for each of the `order`
+/// Gauss points p (in order) and each θ station (θ = 0, then π/2n), `f(p, metric, weight,
+/// jets)` with weight π w_p (h/2) A1 A2 (the two-point θ rule) and the jets of
+/// [`ring_jets`].
+pub(super) fn for_each_ring_point(
+    surface: &dyn Surface,
+    rect: &Rect,
+    n: usize,
+    order: usize,
+    mut f: impl FnMut(usize, &Metric, f64, &[Jet; 8]),
+) {
+    let h = rect.a1_1 - rect.a1_0;
+    for (p, &(xi, wx)) in gauss_legendre(order).iter().enumerate() {
+        let s = rect.a1_0 + 0.5 * (xi + 1.0) * h;
+        let met = surface.metric(s, 0.0);
+        let w = PI * wx * 0.5 * h * met.a1 * met.a2;
+        for station in [false, true] {
+            f(p, &met, w, &ring_jets(xi, h, n, station));
+        }
+    }
+}
+
 /// Element DOF of term i = node * 4 + slot of `field` (the first two nodes of the 48).
 pub(super) fn ring_dof(i: usize, field: usize) -> usize {
     dof(i / 4, field, i % 4)
@@ -85,32 +107,25 @@ pub fn ring_matrices(
     i0: f64,
     order: usize,
 ) -> ElementMatrices {
-    let h = rect.a1_1 - rect.a1_0;
     // The ring's DOFs are the first RING_DOFS of the 48 (its two nodes).
     let mut k24 = SMatrix::<f64, RING_DOFS, RING_DOFS>::zeros();
     let mut m8 = SMatrix::<f64, 8, 8>::zeros();
     let z = Jet::default();
-    for &(xi, wx) in &gauss_legendre(order) {
-        let s = rect.a1_0 + 0.5 * (xi + 1.0) * h;
-        let met = surface.metric(s, 0.0);
-        let w = PI * wx * 0.5 * h * met.a1 * met.a2;
-        for station in [false, true] {
-            let jets = ring_jets(xi, h, n, station);
-            let mut b = SMatrix::<f64, 6, RING_DOFS>::zeros();
-            for (i, j) in jets.iter().enumerate() {
-                for (field, col) in [
-                    (FIELD_U, strains(&met, j, &z, &z)),
-                    (FIELD_V, strains(&met, &z, j, &z)),
-                    (FIELD_W, strains(&met, &z, &z, j)),
-                ] {
-                    b.set_column(ring_dof(i, field), &SMatrix::<f64, 6, 1>::from(col));
-                }
+    for_each_ring_point(surface, rect, n, order, |_, met, w, jets| {
+        let mut b = SMatrix::<f64, 6, RING_DOFS>::zeros();
+        for (i, j) in jets.iter().enumerate() {
+            for (field, col) in [
+                (FIELD_U, strains(met, j, &z, &z)),
+                (FIELD_V, strains(met, &z, j, &z)),
+                (FIELD_W, strains(met, &z, &z, j)),
+            ] {
+                b.set_column(ring_dof(i, field), &SMatrix::<f64, 6, 1>::from(col));
             }
-            k24.gemm_tr(w, &b, &(c * b), 1.0);
-            let nv = SMatrix::<f64, 8, 1>::from_fn(|i, _| jets[i].f);
-            m8.ger(w * i0, &nv, &nv, 1.0);
         }
-    }
+        k24.gemm_tr(w, &b, &(c * b), 1.0);
+        let nv = SMatrix::<f64, 8, 1>::from_fn(|i, _| jets[i].f);
+        m8.ger(w * i0, &nv, &nv, 1.0);
+    });
     let mut k = Box::new(SMatrix::<f64, ELEMENT_DOFS, ELEMENT_DOFS>::zeros());
     let mut m = Box::new(SMatrix::<f64, ELEMENT_DOFS, ELEMENT_DOFS>::zeros());
     k.fixed_view_mut::<RING_DOFS, RING_DOFS>(0, 0)
@@ -136,26 +151,19 @@ pub fn ring_aero_blocks(
     n: usize,
     order: usize,
 ) -> [SMatrix<f64, 16, 16>; 4] {
-    let h = rect.a1_1 - rect.a1_0;
     let mut blocks = [SMatrix::<f64, 16, 16>::zeros(); 4];
-    for &(xi, wx) in &gauss_legendre(order) {
-        let s = rect.a1_0 + 0.5 * (xi + 1.0) * h;
-        let m = surface.metric(s, 0.0);
-        let w = PI * wx * 0.5 * h * m.a1 * m.a2;
-        for station in [false, true] {
-            let jets = ring_jets(xi, h, n, station);
-            let col = |f: &dyn Fn(&Jet) -> f64| {
-                SMatrix::<f64, 16, 1>::from_fn(|i, _| if i < 8 { f(&jets[i]) } else { 0.0 })
-            };
-            let nv = col(&|j| j.f);
-            let d1 = col(&|j| j.d1 / m.a1);
-            let d2 = col(&|j| j.d2 / m.a2);
-            blocks[0].ger(w, &nv, &d1, 1.0);
-            blocks[1].ger(w, &nv, &d2, 1.0);
-            blocks[2].ger(w * m.k2, &nv, &nv, 1.0);
-            blocks[3].ger(w, &nv, &nv, 1.0);
-        }
-    }
+    for_each_ring_point(surface, rect, n, order, |_, m, w, jets| {
+        let col = |f: &dyn Fn(&Jet) -> f64| {
+            SMatrix::<f64, 16, 1>::from_fn(|i, _| if i < 8 { f(&jets[i]) } else { 0.0 })
+        };
+        let nv = col(&|j| j.f);
+        let d1 = col(&|j| j.d1 / m.a1);
+        let d2 = col(&|j| j.d2 / m.a2);
+        blocks[0].ger(w, &nv, &d1, 1.0);
+        blocks[1].ger(w, &nv, &d2, 1.0);
+        blocks[2].ger(w * m.k2, &nv, &nv, 1.0);
+        blocks[3].ger(w, &nv, &nv, 1.0);
+    });
     blocks
 }
 
