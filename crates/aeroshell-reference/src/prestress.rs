@@ -9,9 +9,9 @@
 //! Gauss–Legendre. Buckling: the largest θ = 1/μ of L⁻¹ (−K_G) L⁻ᵀ, K = L Lᵀ.
 
 use super::Wall;
-use super::numerics::Coalescence;
+use super::numerics::{Coalescence, sym_gen_eig};
 use super::ritz_plate::{PlateRitz, integrals_1d};
-use faer::{Mat, Side};
+use faer::Mat;
 use std::f64::consts::PI;
 
 /// Thermal force resultant N_T = Σ Q̄ ᾱ t ΔT of equal-thickness plies of one material
@@ -112,22 +112,14 @@ pub fn plate_geometric(r: &PlateRitz, clamped: bool, n: [f64; 3]) -> Mat<f64> {
 /// The lowest `count` positive buckling factors μ of (K + μ K_G) φ = 0 (K positive
 /// definite): 1/θ for the largest θ > 0 of L⁻¹ (−K_G) L⁻ᵀ.
 pub fn buckling_factors(k: &Mat<f64>, kg: &Mat<f64>, count: usize) -> Vec<f64> {
-    let n = k.nrows();
-    let llt = k.llt(Side::Lower).expect("stiffness not positive definite");
-    let l = llt.L();
-    let mut y = Mat::<f64>::from_fn(n, n, |i, j| -kg[(i, j)]);
-    l.solve_lower_triangular_in_place(&mut y);
-    let mut x = y.transpose().to_owned();
-    l.solve_lower_triangular_in_place(&mut x);
-    let xs = Mat::<f64>::from_fn(n, n, |i, j| 0.5 * (x[(i, j)] + x[(j, i)]));
-    let evd = xs
-        .self_adjoint_eigen(Side::Lower)
-        .expect("symmetric eigensolver failed");
-    let s = evd.S().column_vector();
-    let top = (0..n).map(|i| s[i].abs()).fold(0.0, f64::max);
-    (0..n)
+    let minus_kg = Mat::<f64>::from_fn(kg.nrows(), kg.ncols(), |i, j| -kg[(i, j)]);
+    // −K_G φ = θ K φ, ascending θ.
+    let (theta, _) = sym_gen_eig(&minus_kg, k);
+    let top = theta.iter().map(|t| t.abs()).fold(0.0, f64::max);
+    theta
+        .iter()
         .rev()
-        .map(|i| s[i])
+        .copied()
         .take_while(|&t| t > 1e-12 * top)
         .take(count)
         .map(|t| 1.0 / t)
