@@ -77,6 +77,13 @@ pub struct ShellRitz {
 impl ShellRitz {
     /// Assembles the Ritz matrices for circumferential wave number n ≥ 1.
     pub fn new(wall: &Wall, geom: &ShellGeom, n: usize, terms: usize) -> Self {
+        Self::prestressed(wall, geom, n, terms, 0.0)
+    }
+
+    /// As [`ShellRitz::new`] with a uniform membrane prestress N11 = `n11` (compression
+    /// negative) in K: Donnell's geometric stiffness ½ ∫ N11 w_s² dA (its own, not the
+    /// core's), π r ∫ N11 W_i′ W_j′ ds on the w functions.
+    pub fn prestressed(wall: &Wall, geom: &ShellGeom, n: usize, terms: usize, n11: f64) -> Self {
         assert!(
             n >= 1,
             "n >= 1 required (n = 0 decouples v and needs another treatment)"
@@ -155,6 +162,7 @@ impl ShellRitz {
             for i in 0..t {
                 for j in 0..t {
                     ka[(2 * t + i, 2 * t + j)] += wt * bw[0][(q, i)] * ds * bw[1][(q, j)];
+                    k[(2 * t + i, 2 * t + j)] += wt * n11 * ds * ds * bw[1][(q, i)] * bw[1][(q, j)];
                 }
             }
         }
@@ -182,6 +190,20 @@ pub fn shell_frequencies(
 /// coalescence of the full space is among the highest resolved modes and does not converge.
 pub fn shell_flutter(wall: &Wall, geom: &ShellGeom, n: usize, terms: usize) -> Option<Coalescence> {
     let r = ShellRitz::new(wall, geom, n, terms);
+    let sys = ModalFlutter::new(&r.k, &r.m, &r.ka, None);
+    sys.coalescence_guided(N_COARSE, wall.i0 * geom.length * sys.omega2[0])
+}
+
+/// [`shell_flutter`] of the shell prestressed by a uniform membrane N11 = `n11`
+/// ([`ShellRitz::prestressed`]).
+pub fn prestressed_shell_flutter(
+    wall: &Wall,
+    geom: &ShellGeom,
+    n: usize,
+    terms: usize,
+    n11: f64,
+) -> Option<Coalescence> {
+    let r = ShellRitz::prestressed(wall, geom, n, terms, n11);
     let sys = ModalFlutter::new(&r.k, &r.m, &r.ka, None);
     sys.coalescence_guided(N_COARSE, wall.i0 * geom.length * sys.omega2[0])
 }

@@ -4,9 +4,11 @@
 
 use super::reference::Wall;
 use super::reference::cylinder::{cylinder_ss_axial_buckling, donnell_axial_buckling};
+use super::reference::numerics::frequencies;
 use super::reference::prestress::{
     navier_buckling_factor, plate_buckling, prestressed_plate_flutter, thermal_force,
 };
+use super::reference::ritz_shell::{ShellGeom, ShellRitz, prestressed_shell_flutter};
 use super::support::*;
 use aeroshell::eigen::{EigenMethod, EigenOptions};
 use aeroshell::laminate::{Laminate, Material};
@@ -822,4 +824,152 @@ fn curved_panels_and_strips_take_a_prestress() {
     let classical = e * h * h / (10.0 * (3.0 * (1.0 - nu * nu)).sqrt());
     println!("cyclic strip {strip:.4}, ring n = 10 {ring:.4}, classical {classical:.4}");
     assert!(strip <= ring * (1.0 + 1e-3) && rel(strip, classical) < 2e-2);
+}
+
+/// The seed's steel cylinder (Fig. 6: L = 40, R = 20, h = 0.04, S2 ends), n = 16, under
+/// axial compression in the membrane state, against the reference crate's Ritz along the
+/// generator (28 functions a field) with its own geometric stiffness N11 w_s², at 0,
+/// 0.1, 0.2 and 0.4 of the exact n = 16 buckling load (`cylinder_ss_axial_buckling`,
+/// least over m). The lowest modes (m = 1, 2, 3 of n = 16) lie within 5 % of each other
+/// and compression lowers ω_m² by N11 (mπ/L)²/(ρh), m² times more for m = 2: the pair
+/// closes (ω2/ω1 = 1.054 → 1.019 at 0.2) and at 0.4 the m = 2 mode has crossed below
+/// m = 1, so β_cr falls steeply (β* 384 → 55 at 0.4 on the default search). This is the
+/// cylinder's physics, not a defect. On the default 20 ring elements the four lowest
+/// frequencies agree with the Ritz to 3e-6 (mode 4, the cubic Hermite O(h⁴) error;
+/// asserted 1e-5) and β_cr of the default search to 1e-3.
+#[test]
+fn compressed_cylinder_flutter_falls_as_the_ritz() {
+    let (l, r, h, n) = (40.0, 20.0, 0.04, 16);
+    let wall = Wall::isotropic(30.0e6, 0.3, 7.33e-4, h);
+    let geom = ShellGeom {
+        length: l,
+        r1: r,
+        semi_vertex_deg: 0.0,
+        clamped: false,
+    };
+    let model = Model::new(
+        Geometry::Cylinder {
+            length: l,
+            radius: r,
+        },
+        Laminate::single(steel(), h).unwrap(),
+        Boundary::all(EdgeCondition::SimplySupported),
+        ModelOptions {
+            n: Some(n),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let ncr = (1..=30)
+        .map(|m| -cylinder_ss_axial_buckling(&wall, l, r, m, n))
+        .fold(f64::INFINITY, f64::min);
+    let mut last = f64::INFINITY;
+    for f in [0.0, 0.1, 0.2, 0.4] {
+        let n11 = -f * ncr;
+        let prestressed;
+        let loaded = if f == 0.0 {
+            &model
+        } else {
+            prestressed = model
+                .prestressed(&Prestress::axial(n11).with_state(PrestressState::Membrane))
+                .unwrap();
+            &prestressed
+        };
+        let (modes, _) = loaded.modes(4, &EigenOptions::default()).unwrap();
+        let fe = modes.frequencies();
+        let ritz = ShellRitz::prestressed(&wall, &geom, n, 28, n11);
+        let rf = frequencies(&ritz.k, &ritz.m, 4);
+        let fl = flutter_at(loaded, 0.0, None);
+        let beta = fl.beta_cr.unwrap();
+        let c = prestressed_shell_flutter(&wall, &geom, n, 28, n11).unwrap();
+        println!(
+            "N11/N_cr = {f}: omega {:.3?} (Ritz {:.3?}), beta_cr {beta:.5} (Ritz {:.5}, {:.1e}), modes {:?}",
+            &fe[..3],
+            &rf[..3],
+            c.beta,
+            beta / c.beta - 1.0,
+            fl.coalescing_modes
+        );
+        for k in 0..4 {
+            assert!(
+                rel(fe[k], rf[k]) < 1e-5,
+                "{f}: mode {}: {} vs {}",
+                k + 1,
+                fe[k],
+                rf[k]
+            );
+        }
+        assert!(rel(beta, c.beta) < 1e-3, "{f}: {beta} vs {}", c.beta);
+        assert_eq!(fl.coalescing_modes, Some((1, 2)));
+        assert!(beta < last);
+        last = beta;
+    }
+}
+
+/// A heated cylinder in the membrane state grows radially without hoop force (hoop
+/// equilibrium N22 = −p R = 0); ends that both hold u hold its axial expansion, N11 =
+/// −E α h ΔT (isotropic), so its buckling is that of the axial load P = −E α h ΔT to
+/// round-off; ends that leave u free (S2) hold nothing, and a heated S2 cylinder has no
+/// compression to buckle. The clamps of the solved state also hold the radial growth:
+/// N22 → −(1 + ν) E α h ΔT at an end (−1.28 E α h ΔT at the first Gauss point), in a
+/// bending layer of length ≈ √(R h) decayed at mid-length, and its Poisson strain makes
+/// N11 = −E α h ΔT + ν ⟨N22⟩ more compressive (observed 1.6 %, asserted 2.5 %).
+#[test]
+fn heated_cylinder_membrane_state_is_the_held_axial_expansion() {
+    let (l, r, h, alpha, dt) = (40.0, 20.0, 0.04, 6.5e-6, 10.0);
+    let hot = steel().with_expansion(alpha, alpha).unwrap();
+    let cylinder = |edge: EdgeCondition| {
+        Model::new(
+            Geometry::Cylinder {
+                length: l,
+                radius: r,
+            },
+            Laminate::single(hot, h).unwrap(),
+            Boundary::all(edge),
+            ModelOptions {
+                n: Some(16),
+                ..Default::default()
+            },
+        )
+        .unwrap()
+    };
+    let held = 30.0e6 * alpha * h * dt;
+    let heat = Prestress::thermal(dt).with_state(PrestressState::Membrane);
+    let clamped = cylinder(EdgeCondition::Clamped);
+    let field = clamped.prestress_field(&heat).unwrap();
+    let [n11, n22, n12] = field.resultants.range();
+    println!(
+        "membrane: N11 in {n11:?}, N22 in {n22:?}, N12 in {n12:?}; -E alpha h dT = {:.6}",
+        -held
+    );
+    assert!(rel(n11[0], -held) < 1e-12 && rel(n11[1], -held) < 1e-12);
+    assert!(n22[0].abs() < 1e-9 * held && n22[1].abs() < 1e-9 * held);
+    assert!(n12[0].abs() < 1e-9 * held && n12[1].abs() < 1e-9 * held);
+    let thermal = factor(&clamped, &heat);
+    let axial = factor(
+        &clamped,
+        &Prestress::axial(-held).with_state(PrestressState::Membrane),
+    );
+    assert!(rel(thermal, axial) < 1e-9, "{thermal} vs {axial}");
+    let free = cylinder(EdgeCondition::SimplySupported)
+        .prestress_field(&heat)
+        .unwrap();
+    assert!(
+        free.resultants
+            .values
+            .iter()
+            .flatten()
+            .all(|x| x.abs() < 1e-9 * held)
+    );
+    let solved = clamped.prestress_field(&Prestress::thermal(dt)).unwrap();
+    let means = solved.resultants.element_means();
+    let (end, mid) = (solved.resultants.at(0, 0), means[means.len() / 2]);
+    println!("solved: first Gauss point {end:?}, mid-length {mid:?}");
+    assert!(mid[0] < -held && rel(mid[0], -held) < 2.5e-2 && mid[1].abs() < 1e-2 * held);
+    assert!(end[1] < -1.2 * held);
+    let s = factor(&clamped, &Prestress::thermal(dt));
+    println!(
+        "buckling factor: membrane {thermal:.6}, solved {s:.6} ({:.2e})",
+        s / thermal - 1.0
+    );
 }

@@ -21,7 +21,9 @@ pub enum PrestressState {
     /// classical closed forms): N = (nx, ny, nxy) − N_T on a plate or panel (the thermal
     /// expansion fully held in the plane), the membrane resultants of the axial load and
     /// the pressure on a shell of revolution (and N22 = −p R of a cylindrical, N11 =
-    /// N22 = −p R/2 of a spherical panel), without the bending of the supports.
+    /// N22 = −p R/2 of a spherical panel), without the bending of the supports. A heated
+    /// shell of revolution grows radially without hoop force; ends that both hold u hold
+    /// its meridional expansion (N11 = −E α h ΔT on an isotropic cylinder).
     Membrane,
 }
 
