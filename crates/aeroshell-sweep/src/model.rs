@@ -45,13 +45,26 @@ pub struct CaseModel {
     pub buckling: Option<Result<BucklingSummary, String>>,
 }
 
-/// The buckling results a record reports.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The buckling results a record reports, and the lowest buckling mode for the VTU.
+#[derive(Debug, Clone, PartialEq)]
 pub struct BucklingSummary {
     /// μ₁ of the applied prestress.
     pub factor: f64,
     /// The temperature change at buckling (thermal prestress only).
     pub delta_t_cr: Option<f64>,
+    /// The lowest buckling mode (the model's DOFs, K-normalised).
+    pub mode: Vec<f64>,
+}
+
+impl BucklingSummary {
+    /// The summary of `b`, its factor `factor`.
+    fn of(b: &Buckling, factor: f64) -> Self {
+        Self {
+            factor,
+            delta_t_cr: b.delta_t_cr,
+            mode: b.modes.col(0).iter().copied().collect(),
+        }
+    }
 }
 
 impl CoreInputs {
@@ -80,11 +93,7 @@ impl CoreInputs {
         let (applied, buckling) = match (self.buckling_fraction, found) {
             (Some(f), Ok(b)) => {
                 let mu = b.buckling_factor();
-                let summary = BucklingSummary {
-                    factor: 1.0 / f,
-                    delta_t_cr: b.delta_t_cr,
-                };
-                (load.scaled(f * mu), Ok(summary))
+                (load.scaled(f * mu), Ok(BucklingSummary::of(&b, 1.0 / f)))
             }
             (Some(f), Err(e)) => {
                 return Err(crate::case::check::invalid(
@@ -93,13 +102,7 @@ impl CoreInputs {
                     format!("used with a prestress that buckles ({e})"),
                 ));
             }
-            (None, Ok(b)) => (
-                load,
-                Ok(BucklingSummary {
-                    factor: b.buckling_factor(),
-                    delta_t_cr: b.delta_t_cr,
-                }),
-            ),
+            (None, Ok(b)) => (load, Ok(BucklingSummary::of(&b, b.buckling_factor()))),
             (None, Err(e)) => (load, Err(e.to_string())),
         };
         let model = if applied.is_zero() {

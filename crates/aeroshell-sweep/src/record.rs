@@ -8,7 +8,7 @@ mod parts;
 pub use params::{Param, Params};
 pub use parts::{
     BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, LociRecord, MeshStepRecord,
-    ModeCountRecord,
+    ModeCountRecord, ResultantsRecord,
 };
 
 use crate::nondim::Scales;
@@ -69,6 +69,8 @@ pub struct PointRecord {
     pub buckling_factor: Option<f64>,
     /// μ₁ ΔT, the temperature change at buckling (null: no thermal prestress).
     pub delta_t_cr: Option<f64>,
+    /// The membrane prestress resultants the point was solved with (null: no prestress).
+    pub prestress_resultants: Option<ResultantsRecord>,
     /// The coalescence intervals opening below β_g other than β_cr's: humps whose peak g
     /// stays below `structural_damping_g`.
     pub humps: Option<Vec<CoalescenceRecord>>,
@@ -174,6 +176,7 @@ impl PointRecord {
             undamped_beta_cr: None,
             buckling_factor: None,
             delta_t_cr: None,
+            prestress_resultants: None,
             humps: None,
             warnings: Vec::new(),
             coalescences: None,

@@ -1,5 +1,6 @@
-//! Mode shapes on the real 3-D surface, for VTK output: the lowest natural modes and the
-//! flutter mode as nodal fields of the mesh, positioned by `Surface::position`.
+//! Mode shapes on the real 3-D surface, for VTK output: the lowest natural modes, the
+//! flutter mode and the lowest buckling mode as nodal fields of the mesh, positioned by
+//! `Surface::position`, and the membrane prestress resultants as cell fields.
 //!
 //! Displacements are surface components (u along α1, v along α2, w along the outward
 //! normal); `*_displacement` arrays are the Cartesian vector u t1 + v t2 + w n with
@@ -27,7 +28,7 @@ pub struct FieldArray {
     pub data: Vec<f64>,
 }
 
-/// A quad mesh of the surface with nodal fields.
+/// A quad mesh of the surface with nodal and cell fields.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct ShapeField {
     /// Cartesian node positions (distinct mesh nodes).
@@ -36,6 +37,25 @@ pub struct ShapeField {
     pub quads: Vec<[usize; 4]>,
     /// Nodal arrays.
     pub arrays: Vec<FieldArray>,
+    /// Cell arrays (one value per quad).
+    pub cells: Vec<FieldArray>,
+    /// The model element each quad shows, and whether as its mirror image (the image
+    /// half of a quarter-wave strip).
+    pub quad_elements: Vec<(usize, bool)>,
+    /// The map of a DOF vector to the nodal (u, v, w) of the points.
+    values: Values,
+    /// The unit tangents and normal at each point.
+    frames: Vec<[[f64; 3]; 3]>,
+}
+
+/// How the nodal (u, v, w) of the written points follow from a DOF vector.
+#[derive(Debug, Clone, PartialEq, Default)]
+enum Values {
+    /// The mesh nodes, then the images of a quarter-wave strip ([`Nodes`]).
+    #[default]
+    Mesh,
+    /// A ring's generator nodes at its parallels.
+    Ring(usize),
 }
 
 /// Unit tangents and normal at (α1, α2), by central differences of the position.
@@ -213,7 +233,10 @@ impl ShapeField {
                 [n00, n10, n11, n01]
             })
             .collect();
+        let mut quad_elements: Vec<(usize, bool)> =
+            (0..mesh.element_count()).map(|e| (e, false)).collect();
         if !nodes.mirror.is_empty() {
+            quad_elements.extend((0..mesh.element_count()).map(|e| (e, true)));
             // The mirror image of each element, counter-clockwise again.
             let image = |p: usize| nodes.image[p];
             let mirrored: Vec<[usize; 4]> = quads
@@ -226,10 +249,15 @@ impl ShapeField {
             points,
             quads,
             arrays: Vec::new(),
+            cells: Vec::new(),
+            quad_elements,
+            values: Values::Mesh,
+            frames: Vec::new(),
         };
         out.push_modes(modes, flutter, &frames, |q| {
             nodes.values(model.nodal_displacements(q))
         });
+        out.frames = frames;
         out
     }
 
@@ -244,16 +272,60 @@ impl ShapeField {
             .iter()
             .map(|&(a1, a2)| frame(model, a1, a2, step))
             .collect();
+        let quads = ring.quads();
+        let nx = model.mesh().nx();
         let mut out = Self {
             points: coords
                 .iter()
                 .map(|&(a1, a2)| model.surface().position(a1, a2))
                 .collect(),
-            quads: ring.quads(),
+            quad_elements: (0..quads.len()).map(|k| (k % nx, false)).collect(),
+            quads,
             arrays: Vec::new(),
+            cells: Vec::new(),
+            values: Values::Ring(n),
+            frames: Vec::new(),
         };
         out.push_modes(modes, flutter, &frames, |q| ring.values(model, q));
+        out.frames = frames;
         out
+    }
+
+    /// The prestress of `model` (none: nothing added): the cell fields `prestress_N11`,
+    /// `prestress_N22`, `prestress_N12` (each element's Gauss-weighted mean; a mirror
+    /// image carries −N12, the reflection α2 → −α2 turning the shear), and with `mode`
+    /// (a DOF vector of the model, the lowest buckling mode) the nodal `buckling_1_*`
+    /// fields, normalised as the natural modes.
+    pub fn push_prestress(&mut self, model: &Model, mode: Option<&[f64]>) {
+        let Some(p) = model.prestress() else {
+            return;
+        };
+        let means = p.resultants.element_means();
+        for (c, name) in ["N11", "N22", "N12"].iter().enumerate() {
+            let data = self
+                .quad_elements
+                .iter()
+                .map(|&(e, image)| {
+                    let v = means.get(e).map_or(f64::NAN, |m| m[c]);
+                    if image && c == 2 { -v } else { v }
+                })
+                .collect();
+            self.cells.push(FieldArray {
+                name: format!("prestress_{name}"),
+                components: 1,
+                data,
+            });
+        }
+        let Some(q) = mode.filter(|q| q.len() == model.dofs()) else {
+            return;
+        };
+        let d = match self.values {
+            Values::Mesh => Nodes::of(model).values(model.nodal_displacements(q)),
+            Values::Ring(n) => Ring::of(model, n).values(model, q),
+        };
+        let frames = std::mem::take(&mut self.frames);
+        self.push_fields("buckling_1", &normalised(d), &frames);
+        self.frames = frames;
     }
 
     /// The fields of the lowest [`SHAPE_MODES`] natural modes (normalised) and of the

@@ -7,7 +7,9 @@ use crate::case::{Case, CaseError, Point};
 use crate::detail::{DIAGRAM_EXTENSION, PointDetail};
 use crate::model::{self, BucklingSummary};
 use crate::nondim::Scales;
-use crate::record::{BoundaryNames, MeshStepRecord, Param, Params, PointRecord, PointSetup};
+use crate::record::{
+    BoundaryNames, MeshStepRecord, Param, Params, PointRecord, PointSetup, ResultantsRecord,
+};
 use crate::shapes::ShapeField;
 use aeroshell::flutter::{FlutterBases, FlutterOptions};
 use aeroshell::study::{MeshStudy, StudyOptions, StudyPoint};
@@ -198,14 +200,22 @@ fn flutter(
     let mut record = PointRecord::solved(setup, &scales, &r, m.dofs());
     with_prestress(&mut record, m, buckling);
     let detail = match detail {
-        true => Some(PointDetail {
-            index: point.index,
-            scales,
-            beta_cr: r.beta_cr,
-            coalescing_modes: record.coalescing_modes,
-            shapes: ShapeField::new(m, bases.modes()?.0, r.mode.as_ref()),
-            loci: std::mem::take(&mut r.loci),
-        }),
+        true => {
+            let mut shapes = ShapeField::new(m, bases.modes()?.0, r.mode.as_ref());
+            let mode = match buckling {
+                Some(Ok(b)) => Some(&b.mode[..]),
+                _ => None,
+            };
+            shapes.push_prestress(m, mode);
+            Some(PointDetail {
+                index: point.index,
+                scales,
+                beta_cr: r.beta_cr,
+                coalescing_modes: record.coalescing_modes,
+                shapes,
+                loci: std::mem::take(&mut r.loci),
+            })
+        }
         false => None,
     };
     Ok(Outcome { record, detail })
@@ -231,6 +241,7 @@ fn with_prestress(record: &mut PointRecord, m: &Model, buckling: Buckled<'_>) {
         record
             .warnings
             .extend(p.warnings.iter().map(|w| format!("prestress: {w}")));
+        record.prestress_resultants = Some(ResultantsRecord::new(&p.resultants));
     }
 }
 

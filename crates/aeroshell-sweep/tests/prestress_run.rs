@@ -189,3 +189,93 @@ fn tension_has_no_buckling_factor_and_says_so() {
     let s = &out.points[0].status;
     assert!(s.contains("below the buckling load"), "{s}");
 }
+
+/// The outputs of a sweep over `prestress.buckling_fraction`: each prestressed record
+/// carries the resultants it was solved with (on SS-immovable edges the solved state is
+/// the held expansion, N11 = N22 = −E α h ΔT/(1 − ν), N12 = 0, uniform: within 1e-9 at
+/// every Gauss point, and in every element of the VTU's cell data); `modes_<index>.vtu`
+/// carries the lowest buckling mode, sin(πx/a) sin(πy/a) at the nodes (the mode of the
+/// uniform state is the sine product there: observed 6e-14 of its largest value,
+/// asserted 1e-9) with no in-plane motion; `stability.svg` is the stability diagram and `results.csv` has the ranges.
+#[test]
+fn outputs_carry_the_resultants_the_buckling_mode_and_the_stability_diagram() {
+    let src = format!(
+        "{CASE}delta_t = 1.0\n[sweep]\n\"prestress.buckling_fraction\" = [0.0, 0.5, 0.9]\n"
+    );
+    let out = run_case(&Case::from_toml_str(&src).unwrap(), &opts()).unwrap();
+    assert!(out.points[0].prestress_resultants.is_none());
+    let dtcr = out.points[1].delta_t_cr.unwrap();
+    for (p, f) in out.points.iter().zip([0.0, 0.5, 0.9]).skip(1) {
+        let r = p.prestress_resultants.as_ref().unwrap();
+        let held = -1.0e7 * 1.2e-5 * 0.1 * f * dtcr / 0.7;
+        for range in [r.n11, r.n22] {
+            assert!(
+                rel(range[0], held) < 1e-9 && rel(range[1], held) < 1e-9,
+                "{range:?}"
+            );
+        }
+        assert!(r.n12[0].abs() < 1e-9 * held.abs() && r.n12[1].abs() < 1e-9 * held.abs());
+        assert_eq!(r.elements.len(), 64);
+        assert!(r.elements.iter().all(|e| rel(e[0], held) < 1e-9));
+    }
+    let dir = std::env::temp_dir().join(format!("aeroshell-prestress-out-{}", std::process::id()));
+    let files = aeroshell_sweep::write_outputs(&out, &dir, true, true).unwrap();
+    assert!(files.contains(&dir.join("stability.svg")));
+    let svg = std::fs::read_to_string(dir.join("stability.svg")).unwrap();
+    assert!(
+        svg.starts_with("<svg")
+            && svg.contains("stability diagram")
+            && svg.contains("flutter λ_cr")
+    );
+    let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    let head: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let row: Vec<&str> = csv.lines().nth(2).unwrap().split(',').collect();
+    let col = head.iter().position(|c| *c == "n22_min").unwrap();
+    let held = -1.0e7 * 1.2e-5 * 0.1 * 0.5 * dtcr / 0.7;
+    assert!(rel(row[col].parse().unwrap(), held) < 1e-9);
+    let vtu = std::fs::read(dir.join("modes_1.vtu")).unwrap();
+    let vtk = vtkio::Vtk::parse_xml(&vtu[..]).unwrap();
+    let vtkio::model::DataSet::UnstructuredGrid { pieces, .. } = vtk.data else {
+        panic!("not an unstructured grid");
+    };
+    let vtkio::model::Piece::Inline(piece) = &pieces[0] else {
+        panic!("piece not inline");
+    };
+    let find = |attrs: &[vtkio::model::Attribute], name: &str| -> Vec<f64> {
+        attrs
+            .iter()
+            .find_map(|a| match a {
+                vtkio::model::Attribute::DataArray(d) if d.name == name => {
+                    d.data.clone().cast_into()
+                }
+                _ => None,
+            })
+            .unwrap_or_else(|| panic!("{name} missing"))
+    };
+    for name in ["prestress_N11", "prestress_N22"] {
+        let cells = find(&piece.data.cell, name);
+        assert_eq!(cells.len(), 64);
+        assert!(cells.iter().all(|&n| rel(n, held) < 1e-9), "{name}");
+    }
+    let points: Vec<f64> = piece.points.clone().cast_into().unwrap();
+    let w = find(&piece.data.point, "buckling_1_w");
+    let sign = w
+        .iter()
+        .copied()
+        .fold(0.0, |a: f64, x| if x.abs() > a.abs() { x } else { a })
+        .signum();
+    let mut worst = 0.0f64;
+    for (p, &wk) in points.chunks(3).zip(&w) {
+        let want = sign * (PI * p[0] / 10.0).sin() * (PI * p[1] / 10.0).sin();
+        worst = worst.max((wk - want).abs());
+    }
+    println!("buckling mode: largest nodal difference from sin sin {worst:.1e}");
+    assert!(worst < 1e-9);
+    for name in ["buckling_1_u", "buckling_1_v"] {
+        assert!(
+            find(&piece.data.point, name).iter().all(|x| x.abs() < 1e-9),
+            "{name}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,11 +1,12 @@
 //! `results.csv`: one row per point, the index and swept values first, then the scalar
-//! results; lists are joined with `;`, missing values are empty.
+//! results (of the prestress resultants their least and largest values, `n11_min` …);
+//! lists are joined with `;`, missing values are empty.
 
 use crate::record::PointRecord;
 use crate::results::RunOutput;
 
 /// Result columns after the swept keys.
-const COLUMNS: [&str; 36] = [
+const COLUMNS: [&str; 42] = [
     "status",
     "beta_cr",
     "omega_cr_rad_s",
@@ -40,6 +41,12 @@ const COLUMNS: [&str; 36] = [
     "mesh_ny",
     "buckling_factor",
     "delta_t_cr",
+    "n11_min",
+    "n11_max",
+    "n22_min",
+    "n22_max",
+    "n12_min",
+    "n12_max",
     "frequencies_rad_s",
     "frequency_star",
 ];
@@ -105,6 +112,17 @@ fn row(p: &PointRecord) -> Vec<String> {
         p.mesh_ny.to_string(),
         opt(p.buckling_factor),
         opt(p.delta_t_cr),
+    ]);
+    let ranges = p
+        .prestress_resultants
+        .as_ref()
+        .map(|r| [r.n11, r.n22, r.n12]);
+    for c in 0..3 {
+        for end in 0..2 {
+            r.push(opt(ranges.map(|x| x[c][end])));
+        }
+    }
+    r.extend([
         list(p.frequencies_rad_s.as_deref()),
         list(p.frequency_star.as_deref()),
     ]);

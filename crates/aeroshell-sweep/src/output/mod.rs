@@ -11,7 +11,7 @@ mod vtu;
 pub use csv::to_csv;
 pub use json::to_json;
 pub use partial::PARTIAL_FILE;
-pub use svg::{coalescence_svg, curve_svgs, vg_svgs};
+pub use svg::{STABILITY_FILE, coalescence_svg, curve_svgs, stability_svg, vg_svgs};
 pub use vtu::to_vtu;
 
 use crate::detail::PointDetail;
@@ -40,8 +40,9 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
 
 /// Writes the results into `dir` (created if needed): `results.json`, `results.csv`, with
 /// `plots` the SVGs (`beta_star_cr.svg`, `omega_star_cr.svg` for a one-key or `minimize`
-/// sweep, `coalescence_<index>.svg` for the points with details) and with `vtu` the mode
-/// shapes `modes_<index>.vtu`. Returns the files written.
+/// sweep, `stability.svg` for a sweep of the prestress, `coalescence_<index>.svg` for the
+/// points with details) and with `vtu` the mode shapes `modes_<index>.vtu`. Returns the
+/// files written.
 pub fn write_outputs(
     out: &RunOutput,
     dir: &Path,

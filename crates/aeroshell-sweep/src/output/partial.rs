@@ -12,7 +12,7 @@
 
 use crate::record::{
     BoundaryNames, CoalescenceRecord, DampedRecord, DivergenceRecord, LociRecord, MeshStepRecord,
-    ModeCountRecord, Params, PointRecord,
+    ModeCountRecord, Params, PointRecord, ResultantsRecord,
 };
 use serde::de::{self, Deserializer, Visitor};
 use serde::{Deserialize, Serialize};
@@ -308,6 +308,8 @@ struct RecordLine {
     buckling_factor: Option<Exact>,
     #[serde(default)]
     delta_t_cr: Option<Exact>,
+    #[serde(default)]
+    prestress_resultants: Option<ResultantsLine>,
     humps: Option<Vec<CoalescenceLine>>,
     warnings: Vec<String>,
     coalescences: Option<Vec<CoalescenceLine>>,
@@ -330,6 +332,26 @@ struct RecordLine {
     dofs: Option<usize>,
     #[serde(default)]
     loci: Option<LociLine>,
+}
+
+#[derive(Deserialize)]
+struct ResultantsLine {
+    n11: [Exact; 2],
+    n22: [Exact; 2],
+    n12: [Exact; 2],
+    elements: Vec<[Exact; 3]>,
+}
+
+impl From<ResultantsLine> for ResultantsRecord {
+    fn from(r: ResultantsLine) -> Self {
+        let pair = |p: [Exact; 2]| p.map(|e| e.0);
+        Self {
+            n11: pair(r.n11),
+            n22: pair(r.n22),
+            n12: pair(r.n12),
+            elements: r.elements.into_iter().map(|e| e.map(|x| x.0)).collect(),
+        }
+    }
 }
 
 #[derive(Deserialize)]
@@ -378,6 +400,7 @@ impl RecordLine {
             undamped_beta_cr: opt(self.undamped_beta_cr),
             buckling_factor: opt(self.buckling_factor),
             delta_t_cr: opt(self.delta_t_cr),
+            prestress_resultants: self.prestress_resultants.map(Into::into),
             humps: self.humps.map(|v| v.into_iter().map(Into::into).collect()),
             warnings: self.warnings,
             coalescences: self
@@ -477,6 +500,12 @@ mod tests {
             undamped_beta_cr: Some(1.0),
             buckling_factor: Some(2.0 / 3.0),
             delta_t_cr: None,
+            prestress_resultants: Some(ResultantsRecord {
+                n11: [-1.0 / 3.0, 0.1],
+                n22: [-2.5e-7, 0.0],
+                n12: [0.0, 0.0],
+                elements: vec![[-1.0 / 3.0, -2.5e-7, 0.0], [0.1, 0.0, 0.0]],
+            }),
             humps: Some(vec![CoalescenceRecord {
                 modes: [1, 2],
                 beta_onset: 1.1,

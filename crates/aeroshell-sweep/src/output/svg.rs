@@ -1,7 +1,7 @@
 //! SVG plots (plotters): β*_cr and ω*_cr against the swept key for a one-key or
 //! `minimize` sweep (one curve per combination of the other keys), and coalescence
 //! diagrams: branch frequencies Re √λ against β* for the lowest [`BRANCHES`] branches and
-//! the coalescing pair.
+//! the coalescing pair, and for a sweep of the prestress the stability diagram.
 
 use crate::detail::PointDetail;
 use crate::record::PointRecord;
@@ -149,8 +149,118 @@ fn groups(out: &RunOutput) -> Vec<(String, Vec<usize>)> {
 
 /// `beta_star_cr.svg` and `omega_star_cr.svg` (none unless one key is swept or the sweep
 /// minimises); each curve's minimum β* is circled. A one-key sweep in which a weaker
-/// coalescence comes first at some point draws the first strong one beside it.
+/// coalescence comes first at some point draws the first strong one beside it. With a
+/// swept prestress load, also `stability.svg` ([`stability_svg`]).
 pub fn curve_svgs(out: &RunOutput) -> io::Result<Vec<(String, String)>> {
+    let mut files = sweep_svgs(out)?;
+    if let Some(svg) = stability_svg(out)? {
+        files.push((STABILITY_FILE.to_string(), svg));
+    }
+    Ok(files)
+}
+
+/// The file of the stability diagram.
+pub const STABILITY_FILE: &str = "stability.svg";
+
+/// The swept prestress load of a sweep: the first swept key `prestress.<load>` or
+/// `prestress.buckling_fraction`.
+fn prestress_key(out: &RunOutput) -> Option<&str> {
+    out.sweep_keys
+        .iter()
+        .map(String::as_str)
+        .find(|k| k.strip_prefix("prestress.").is_some_and(|l| l != "state"))
+}
+
+/// A point's fraction of buckling: `prestress.buckling_fraction` when swept, else 1/μ₁ of
+/// its prestress (0 where the swept load is 0; none for a load that does not buckle).
+fn buckling_fraction(p: &PointRecord, key: &str) -> Option<f64> {
+    let v = p.params.get(key)?;
+    if key == "prestress.buckling_fraction" {
+        return Some(v);
+    }
+    match p.buckling_factor {
+        Some(mu) if mu > 0.0 => Some(1.0 / mu),
+        _ if v == 0.0 => Some(0.0),
+        _ => None,
+    }
+}
+
+/// Dowell's stability diagram of a sweep of the prestress (none without a swept
+/// prestress load): λ_cr = β_cr a³/D of the flutter boundary, and λ of the first static
+/// divergence where one is found, against the fraction of buckling N/N_cr (= ΔT/ΔT_cr;
+/// `buckling_fraction`, else 1/μ₁), with buckling at 1 dashed and circled at λ = 0 (the
+/// structure buckles there without flow): the flutter boundary falls towards the
+/// buckling boundary. One curve per combination of the other swept keys; with
+/// `minimize` over another key, its minima.
+pub fn stability_svg(out: &RunOutput) -> io::Result<Option<String>> {
+    let Some(key) = prestress_key(out) else {
+        return Ok(None);
+    };
+    // (label, points) of each curve
+    let mut sets: Vec<(String, Vec<&PointRecord>)> = Vec::new();
+    let minima: Vec<&PointRecord> = match out.critical.first() {
+        Some(first) if first.over != key => out
+            .critical
+            .iter()
+            .filter(|c| c.quantity == first.quantity)
+            .filter_map(|c| c.index)
+            .filter_map(|i| out.points.iter().find(|p| p.index == i))
+            .collect(),
+        _ => out.points.iter().collect(),
+    };
+    let over = out.critical.first().map(|c| c.over.as_str());
+    for p in minima {
+        let label: Vec<String> = p
+            .params
+            .0
+            .iter()
+            .filter(|q| q.key != key && Some(q.key.as_str()) != over)
+            .map(|q| format!("{}={}", q.key, q.display()))
+            .collect();
+        let label = label.join(" ");
+        match sets.iter().position(|(l, _)| *l == label) {
+            Some(k) => sets[k].1.push(p),
+            None if sets.len() < MAX_CURVES => sets.push((label, vec![p])),
+            None => {}
+        }
+    }
+    let curve = |pts: &[&PointRecord], f: &dyn Fn(&PointRecord) -> Option<f64>| {
+        let mut c: Vec<(f64, f64)> = pts
+            .iter()
+            .filter_map(|p| Some((buckling_fraction(p, key)?, f(p)?)))
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+            .collect();
+        c.sort_by(|a, b| a.0.total_cmp(&b.0));
+        c
+    };
+    let mut curves: Vec<Curve> = Vec::new();
+    for (label, pts) in &sets {
+        let flutter = curve(pts, &|p| p.lambda_cr);
+        let divergence = curve(pts, &|p| p.divergence.as_ref().map(|d| d.lambda));
+        let name = |what: &str| match label.is_empty() {
+            true => what.to_string(),
+            false => format!("{what}, {label}"),
+        };
+        curves.push((name("flutter λ_cr"), flutter));
+        if !divergence.is_empty() {
+            curves.push((name("static divergence λ"), divergence));
+        }
+    }
+    let c = Chart {
+        title: "stability diagram: flutter up to buckling (dashed, N/N_cr = 1)",
+        x_desc: "fraction of buckling N/N_cr = ΔT/ΔT_cr",
+        y_desc: "λ = β a³/D",
+        curves: &curves,
+        marks: &[(1.0, 0.0)],
+        vline: Some(1.0),
+        hline: None,
+        points: true,
+    };
+    draw(&c, STABILITY_FILE).map(Some)
+}
+
+/// `beta_star_cr.svg` and `omega_star_cr.svg` of [`curve_svgs`].
+fn sweep_svgs(out: &RunOutput) -> io::Result<Vec<(String, String)>> {
     let groups = groups(out);
     let Some(key) = out.sweep_keys.last().filter(|_| !groups.is_empty()) else {
         return Ok(Vec::new());

@@ -1,5 +1,6 @@
 //! `modes_<index>.vtu` (vtkio): the mesh on the real 3-D surface as quads, with the
-//! natural and flutter mode fields as point data (XML UnstructuredGrid).
+//! natural, flutter and buckling mode fields as point data and the prestress resultants
+//! as cell data (XML UnstructuredGrid).
 
 use crate::detail::PointDetail;
 use std::io;
@@ -19,6 +20,11 @@ pub fn to_vtu(d: &PointDetail) -> io::Result<Vec<u8>> {
         .iter()
         .map(|a| Attribute::scalars(a.name.clone(), a.components).with_data(a.data.clone()))
         .collect();
+    let cell = s
+        .cells
+        .iter()
+        .map(|a| Attribute::scalars(a.name.clone(), a.components).with_data(a.data.clone()))
+        .collect();
     let vtk = Vtk {
         version: Version::new((1, 0)),
         title: format!("aeroshell point {} mode shapes", d.index),
@@ -33,10 +39,7 @@ pub fn to_vtu(d: &PointDetail) -> io::Result<Vec<u8>> {
                 },
                 types: vec![CellType::Quad; s.quads.len()],
             },
-            data: Attributes {
-                point,
-                cell: Vec::new(),
-            },
+            data: Attributes { point, cell },
         }),
     };
     let mut bytes = Vec::new();

@@ -1,8 +1,10 @@
 //! The structured parts of a point record: coalescence intervals, the damped boundary,
-//! static divergence, the mode-count history and the edge conditions.
+//! static divergence, the mode-count history, the edge conditions and the prestress
+//! resultants.
 
 use crate::nondim::Scales;
 use aeroshell::flutter::{Coalescence, DampedBoundary, Divergence};
+use aeroshell::prestress::Resultants;
 use serde::Serialize;
 
 /// One coalescence interval: modes `[i, j]` (1-based, numbered as `frequencies_rad_s`)
@@ -177,5 +179,34 @@ impl BoundaryNames {
             "x0={};x1={};y0={};y1={}",
             self.x0, self.x1, self.y0, self.y1
         )
+    }
+}
+
+/// The membrane prestress resultants N11, N22, N12 (force per unit length, compression
+/// negative) of a prestressed point, as applied (after any `buckling_fraction` scaling):
+/// their least and largest values over the Gauss points, and each element's
+/// Gauss-weighted mean (element e = j nx + i, i along α1; a ring's generator elements).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ResultantsRecord {
+    /// [least, largest] N11.
+    pub n11: [f64; 2],
+    /// [least, largest] N22.
+    pub n22: [f64; 2],
+    /// [least, largest] N12.
+    pub n12: [f64; 2],
+    /// (N11, N22, N12) of each element.
+    pub elements: Vec<[f64; 3]>,
+}
+
+impl ResultantsRecord {
+    /// The record of the resultants `r`.
+    pub fn new(r: &Resultants) -> Self {
+        let [n11, n22, n12] = r.range();
+        Self {
+            n11,
+            n22,
+            n12,
+            elements: r.element_means(),
+        }
     }
 }
