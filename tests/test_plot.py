@@ -63,3 +63,30 @@ def test_mode_shape_shell(plate_laminate: ae.Laminate) -> None:
     fig, ax2 = plt.subplots()
     assert plot.mode_shape(m, phi[:, 0], ax=ax2) is ax2
     plt.close("all")
+
+
+def test_stability_diagram() -> None:
+    """The heated SS-immovable plate of test_prestress over the fraction of buckling: one
+    flutter line at the swept fractions, λ_cr falling, the buckling line at 1; a sweep
+    without a prestress key is refused."""
+    from test_prestress import heated_plate
+
+    d = heated_plate(delta_t=1.0)
+    d["mesh"] = {"nx": 6, "ny": 6, "converge": False}
+    d["sweep"] = {"prestress.buckling_fraction": [0.0, 0.5, 0.9]}
+    s = ae.sweep(d)
+    ax = plot.stability_diagram(s)
+    flutter = ax.lines[0]
+    assert list(flutter.get_xdata()) == [0.0, 0.5, 0.9]
+    lam = [p["lambda_cr"] for p in s.points]
+    assert list(flutter.get_ydata()) == lam and lam[0] > lam[1] > lam[2]
+    assert list(ax.lines[-1].get_xdata()) == [1.0, 1.0]
+    # over delta_t: the fraction is 1/buckling_factor of each point
+    d["sweep"] = {"prestress.delta_t": [0.0, 5.0]}
+    s = ae.sweep(d)
+    ax = plot.stability_diagram(s, y="beta_star_cr")
+    x = list(ax.lines[0].get_xdata())
+    assert x[0] == 0.0 and x[1] == pytest.approx(5.0 / s.points[1]["delta_t_cr"], rel=1e-12)
+    with pytest.raises(ValueError, match="not a swept prestress key"):
+        plot.stability_diagram(ae.sweep(sweep_case()))
+    plt.close("all")

@@ -78,3 +78,31 @@ def test_model_buckling_and_prestressed_flutter() -> None:
     assert back.flutter(converge=False).beta_cr == pytest.approx(loaded, rel=1e-12)
     with pytest.raises(ae.InputError, match="below the buckling load"):
         model.prestressed(nx=-1.1 * ncr)
+
+
+def test_material_thermal_expansion() -> None:
+    """Material(alpha1, alpha2) and Material.isotropic(alpha): the heated SS-immovable
+    isotropic square plate built in Python buckles at ΔT_cr = 2π² D (1 − ν)/(E α h a²)
+    (10.5446; 8 × 8 mesh, within 1e-4 as the case test); a cold material refuses a
+    temperature change; a non-finite coefficient is refused naming its key."""
+    import pickle
+
+    alu = ae.Material.isotropic(1.0e7, 0.3, 2.5e-4, alpha=1.2e-5)
+    assert (alu.alpha1, alu.alpha2) == (1.2e-5, 1.2e-5)
+    ortho = ae.Material(e1=21.0e6, e2=1.4e6, g12=0.6e6, nu12=0.3, rho=1.5e-4, alpha1=-0.5e-6, alpha2=15e-6)
+    assert pickle.loads(pickle.dumps(ortho)) == ortho
+    lam = ae.Laminate.single(alu, 0.1)
+    assert lam.plies[0].material == alu
+    model = ae.Model(ae.Plate(10.0, 10.0), lam, ae.BoundaryConditions("simply_supported_immovable"), nx=8, ny=8)
+    d = 1.0e7 * 0.1**3 / (12 * (1 - 0.3**2))
+    closed = 2 * math.pi**2 * d * 0.7 / (1.0e7 * 1.2e-5 * 0.1 * 100.0)
+    b = model.buckling(delta_t=1.0, count=1)
+    assert b.delta_t_cr == pytest.approx(closed, rel=1e-4)
+    cold = ae.Laminate.single(ae.Material.isotropic(1.0e7, 0.3, 2.5e-4), 0.1)
+    cold_model = ae.Model(ae.Plate(10.0, 10.0), cold, ae.BoundaryConditions("simply_supported_immovable"), nx=4, ny=4)
+    with pytest.raises(ae.InputError, match=r"prestress\.delta_t .*thermal expansion"):
+        cold_model.buckling(delta_t=1.0)
+    with pytest.raises(ae.InputError, match=r"material\.alpha1 must be finite, got NaN"):
+        ae.Material(e1=1.0e7, e2=1.0e7, g12=3.8e6, nu12=0.3, rho=2.5e-4, alpha1=math.nan)
+    with pytest.raises(ae.InputError, match=r"material\.alpha1 must be finite, got inf"):
+        ae.Material.isotropic(1.0e7, 0.3, 2.5e-4, alpha=math.inf)

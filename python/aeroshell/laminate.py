@@ -24,30 +24,40 @@ __all__ = ["Laminate", "Material", "Ply", "parse_layup"]
 @dataclass(frozen=True)
 class Material:
     """Orthotropic lamina: moduli along (1) and across (2) the fibres, shear modulus,
-    major Poisson ratio and mass density per unit volume. Validated on construction
-    (``InputError`` naming the key, e.g. ``material.nu12``)."""
+    major Poisson ratio, mass density per unit volume and the thermal expansion
+    coefficients along (``alpha1``) and across (``alpha2``) the fibres (strain per unit
+    temperature change; 0: no thermal strain, needed only for a heated prestress).
+    Validated on construction (``InputError`` naming the key, e.g. ``material.nu12``,
+    ``material.alpha1``)."""
 
     e1: float
     e2: float
     g12: float
     nu12: float
     rho: float
+    alpha1: float = 0.0
+    alpha2: float = 0.0
 
     def __post_init__(self) -> None:
         self._native()
 
     def _native(self) -> _native.Material:
-        return _native.Material(self.e1, self.e2, self.g12, self.nu12, self.rho)
+        return _native.Material(self.e1, self.e2, self.g12, self.nu12, self.rho, self.alpha1, self.alpha2)
 
     @classmethod
-    def isotropic(cls, e: float, nu: float, rho: float) -> Material:
-        """An isotropic material, G = E / (2 (1 + ν))."""
-        m = _native.Material.isotropic(e, nu, rho)
-        return cls(m.e1, m.e2, m.g12, m.nu12, m.rho)
+    def isotropic(cls, e: float, nu: float, rho: float, alpha: float = 0.0) -> Material:
+        """An isotropic material, G = E / (2 (1 + ν)), thermal expansion ``alpha`` in
+        every direction."""
+        return _material_of(_native.Material.isotropic(e, nu, rho, alpha))
 
     def q(self) -> NDArray[np.float64]:
         """Reduced plane-stress stiffness Q in the principal axes (3×3)."""
         return self._native().q()
+
+
+def _material_of(m: _native.Material) -> Material:
+    """The Material of a native one."""
+    return Material(m.e1, m.e2, m.g12, m.nu12, m.rho, m.alpha1, m.alpha2)
 
 
 @dataclass(frozen=True)
@@ -97,7 +107,7 @@ class Laminate:
 
     @classmethod
     def _from_native(cls, lam: _native.Laminate) -> Laminate:
-        return cls(Ply(Material(m.e1, m.e2, m.g12, m.nu12, m.rho), a, t) for m, a, t in lam.plies)
+        return cls(Ply(_material_of(m), a, t) for m, a, t in lam.plies)
 
     @property
     def thickness(self) -> float:

@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     from .flutter import FlutterResult
     from .model import Model
 
-__all__ = ["coalescence_diagram", "mode_shape", "sweep_curve", "vg"]
+__all__ = ["coalescence_diagram", "mode_shape", "stability_diagram", "sweep_curve", "vg"]
 
 
 def _pyplot() -> Any:
@@ -123,6 +123,72 @@ def sweep_curve(
     ax.set_ylabel(y)
     if keys:
         ax.legend(fontsize="small")
+    return ax
+
+
+def _buckling_fraction(p: dict[str, Any], key: str) -> float | None:
+    """A point's fraction of buckling: its ``prestress.buckling_fraction``, else 1/μ₁ of
+    its prestress (0 where the swept load is 0; None for a load that does not buckle)."""
+    v = p.get(key)
+    if not isinstance(v, (int, float)):
+        return None
+    if key == "prestress.buckling_fraction":
+        return float(v)
+    mu = p.get("buckling_factor")
+    if isinstance(mu, (int, float)) and mu > 0:
+        return 1.0 / float(mu)
+    return 0.0 if v == 0 else None
+
+
+def stability_diagram(
+    sweep_result: SweepResult,
+    key: str | None = None,
+    y: str = "lambda_cr",
+    ax: Axes | None = None,
+    divergence: bool = True,
+) -> Axes:
+    """Dowell's stability diagram of a sweep of the prestress (as the CLI's
+    stability.svg): ``y`` (default λ_cr = β_cr a³/D, or any record key such as
+    ``beta_star_cr``) against the fraction of buckling N/N_cr = ΔT/ΔT_cr, the swept
+    ``prestress.buckling_fraction`` or 1/``buckling_factor`` of the swept load ``key``
+    (default: the first swept ``prestress.*`` key), one line per combination of the other
+    swept keys; with ``divergence`` the λ of a static divergence where one is found
+    (only when ``y`` is ``lambda_cr``); buckling at 1 dashed. Raises ``ValueError`` when
+    no prestress key is swept."""
+    swept = _swept_keys(sweep_result)
+    if key is None:
+        key = next((k for k in swept if k.startswith("prestress.") and k != "prestress.state"), None)
+    if key is None or key not in swept:
+        raise ValueError(f"stability_diagram: key {key!r} is not a swept prestress key (swept: {swept})")
+    ax = _axes(ax)
+    others = [k for k in swept if k != key]
+    groups: dict[tuple[Any, ...], tuple[list[tuple[float, float]], list[tuple[float, float]]]] = {}
+    for p in sweep_result.points:
+        x = _buckling_fraction(p, key)
+        if x is None:
+            continue
+        flutter, div = groups.setdefault(tuple(p.get(k) for k in others), ([], []))
+        yv = _value(p, y)
+        if yv is not None:
+            flutter.append((x, yv))
+        d = p.get("divergence")
+        if divergence and y == "lambda_cr" and isinstance(d, dict) and d.get("lambda") is not None:
+            div.append((x, float(d["lambda"])))
+    for g, (flutter, div) in groups.items():
+        label = ", ".join(f"{k} = {v}" for k, v in zip(others, g))
+        flutter.sort()
+        (line,) = ax.plot([a for a, _ in flutter], [b for _, b in flutter], marker="o",
+                          label=f"flutter {y}" + (f", {label}" if label else ""))
+        if div:
+            div.sort()
+            ax.plot([a for a, _ in div], [b for _, b in div], marker="s", ls="--", color=line.get_color(),
+                    label="static divergence" + (f", {label}" if label else ""))
+    ax.axvline(1.0, ls="--", color="k", lw=1.0, label="buckling (N = N_cr)")
+    ax.set_xlabel("fraction of buckling N/N_cr = ΔT/ΔT_cr")
+    ax.set_ylabel(y)
+    ax.set_xlim(left=0.0)
+    ax.set_ylim(bottom=0.0)
+    ax.legend(fontsize="small")
     return ax
 
 

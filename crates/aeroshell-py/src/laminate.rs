@@ -21,15 +21,32 @@ pub struct PyMaterial(pub(crate) Material);
 
 #[pymethods]
 impl PyMaterial {
+    /// alpha1, alpha2: thermal expansion along and across the fibres (0: none).
     #[new]
-    fn new(py: Python<'_>, e1: f64, e2: f64, g12: f64, nu12: f64, rho: f64) -> PyResultA<Self> {
-        Ok(Self(run(py, || Material::new(e1, e2, g12, nu12, rho))?))
+    #[pyo3(signature = (e1, e2, g12, nu12, rho, alpha1 = 0.0, alpha2 = 0.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        e1: f64,
+        e2: f64,
+        g12: f64,
+        nu12: f64,
+        rho: f64,
+        alpha1: f64,
+        alpha2: f64,
+    ) -> PyResultA<Self> {
+        Ok(Self(run(py, || {
+            Material::new(e1, e2, g12, nu12, rho)?.with_expansion(alpha1, alpha2)
+        })?))
     }
 
-    /// Isotropic: G = E / (2 (1 + nu)).
+    /// Isotropic: G = E / (2 (1 + nu)), thermal expansion alpha in every direction.
     #[staticmethod]
-    fn isotropic(py: Python<'_>, e: f64, nu: f64, rho: f64) -> PyResultA<Self> {
-        Ok(Self(run(py, || Material::isotropic(e, nu, rho))?))
+    #[pyo3(signature = (e, nu, rho, alpha = 0.0))]
+    fn isotropic(py: Python<'_>, e: f64, nu: f64, rho: f64, alpha: f64) -> PyResultA<Self> {
+        Ok(Self(run(py, || {
+            Material::isotropic(e, nu, rho)?.with_expansion_named("material", alpha, alpha)
+        })?))
     }
 
     #[getter]
@@ -52,22 +69,30 @@ impl PyMaterial {
     fn rho(&self) -> f64 {
         self.0.rho
     }
+    #[getter]
+    fn alpha1(&self) -> f64 {
+        self.0.alpha1
+    }
+    #[getter]
+    fn alpha2(&self) -> f64 {
+        self.0.alpha2
+    }
 
     /// Reduced plane-stress stiffness Q in the principal axes (3×3).
     fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         matrix3(py, &self.0.q())
     }
 
-    fn __getnewargs__(&self) -> (f64, f64, f64, f64, f64) {
+    fn __getnewargs__(&self) -> (f64, f64, f64, f64, f64, f64, f64) {
         let m = self.0;
-        (m.e1, m.e2, m.g12, m.nu12, m.rho)
+        (m.e1, m.e2, m.g12, m.nu12, m.rho, m.alpha1, m.alpha2)
     }
 
     fn __repr__(&self) -> String {
         let m = self.0;
         format!(
-            "Material(e1={:?}, e2={:?}, g12={:?}, nu12={:?}, rho={:?})",
-            m.e1, m.e2, m.g12, m.nu12, m.rho
+            "Material(e1={:?}, e2={:?}, g12={:?}, nu12={:?}, rho={:?}, alpha1={:?}, alpha2={:?})",
+            m.e1, m.e2, m.g12, m.nu12, m.rho, m.alpha1, m.alpha2
         )
     }
 }
