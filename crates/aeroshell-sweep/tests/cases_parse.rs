@@ -6,7 +6,7 @@ use aeroshell_sweep::{Case, load_case, plan};
 use std::path::{Path, PathBuf};
 
 /// Each case file and the number of points its sweep expands to.
-const CASES: [(&str, usize); 31] = [
+const CASES: [(&str, usize); 32] = [
     ("table2_boron_clamped_0090_2s.toml", 1),
     ("table2_boron_clamped_0090.toml", 1),
     ("fig01_unidirectional_theta_ss.toml", 13),
@@ -38,18 +38,21 @@ const CASES: [(&str, usize); 31] = [
     ("fig19_spherical_panel_flow_angle.toml", 5),
     ("thermal_plate_ss_immovable.toml", 6),
     ("thermal_cylindrical_panel_0090s.toml", 5),
+    ("thermal_cylinder_clamped.toml", 7),
 ];
 
 /// The cases that carry `[expected]` (the seed's printed values: Tables 2, 4, Figs. 6–7;
 /// Table 5's printed frequencies are inconsistent with its stated data, see the files),
-/// and the prestress cases beyond the seed where a closed form gives the value.
-const WITH_EXPECTED: [&str; 6] = [
+/// and the prestress cases beyond the seed where a closed form or the reference Ritz
+/// gives the value.
+const WITH_EXPECTED: [&str; 7] = [
     "table2_boron_clamped_0090_2s.toml",
     "table2_boron_clamped_0090.toml",
     "fig06_cylinder_isotropic_nscan.toml",
     "fig07_cylinder_quasi_iso_nscan.toml",
     "table4_cone_isotropic_n4_7.toml",
     "thermal_plate_ss_immovable.toml",
+    "thermal_cylinder_clamped.toml",
 ];
 
 fn cases_dir() -> PathBuf {

@@ -6,7 +6,8 @@ use super::reference::Wall;
 use super::reference::cylinder::{cylinder_ss_axial_buckling, donnell_axial_buckling};
 use super::reference::numerics::frequencies;
 use super::reference::prestress::{
-    navier_buckling_factor, plate_buckling, prestressed_plate_flutter, thermal_force,
+    buckling_factors, navier_buckling_factor, plate_buckling, prestressed_plate_flutter,
+    thermal_force,
 };
 use super::reference::ritz_shell::{ShellGeom, ShellRitz, prestressed_shell_flutter};
 use super::support::*;
@@ -972,4 +973,86 @@ fn heated_cylinder_membrane_state_is_the_held_axial_expansion() {
         "buckling factor: membrane {thermal:.6}, solved {s:.6} ({:.2e})",
         s / thermal - 1.0
     );
+}
+
+/// The heated clamped steel cylinder of cases/thermal_cylinder_clamped.toml (Fig. 6
+/// geometry, α = 6.5e-6, n = 17) in the membrane state (N11 = −E α h ΔT, N22 = 0),
+/// against the clamped Ritz with its own N11 w_s². ΔT_cr of the n = 17 family: the
+/// Ritz's μ₁ of N11 = −E α h is 186.4177 on 44 functions a field (52: 3e-9 off); the
+/// buckling mode is short (the Koiter circle's roots at n = 17 are m ≈ 6 and m ≈ 20
+/// half-waves, of nearly equal load), so the ring converges as h⁴ from 20 elements
+/// (3.6e-3 above) to 100 (6.6e-5; asserted 5e-3 and 1e-4), 0.10 % above the classical
+/// h/(α R √(3(1 − ν²))) = 186.22 (asserted 1 %). The flutter pair m = 1, 2 is long:
+/// β_cr at 0, 0.1, 0.2, 0.3 of ΔT_cr (115.7 → 15.7) falls as the pair closes; on the
+/// default 20 elements it is 1.4–1.6e-3 above the Ritz on 28 functions (the clamped
+/// ends' mesh error: 4e-4 on the 30 of the case's mesh check; asserted 2e-3).
+#[test]
+fn heated_clamped_cylinder_flutter_and_buckling_as_the_ritz() {
+    let (l, r, h, alpha, n) = (40.0, 20.0, 0.04, 6.5e-6, 17);
+    let wall = Wall::isotropic(30.0e6, 0.3, 7.33e-4, h);
+    let geom = ShellGeom {
+        length: l,
+        r1: r,
+        semi_vertex_deg: 0.0,
+        clamped: true,
+    };
+    let hot = steel().with_expansion(alpha, alpha).unwrap();
+    let ring = |nx: Option<usize>| {
+        Model::new(
+            Geometry::Cylinder {
+                length: l,
+                radius: r,
+            },
+            Laminate::single(hot, h).unwrap(),
+            Boundary::all(EdgeCondition::Clamped),
+            ModelOptions {
+                n: Some(n),
+                nx,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+    };
+    let heat = Prestress::thermal(1.0).with_state(PrestressState::Membrane);
+    let unit = -30.0e6 * alpha * h;
+    let (k0, k1) = (
+        ShellRitz::new(&wall, &geom, n, 44).k,
+        ShellRitz::prestressed(&wall, &geom, n, 44, unit).k,
+    );
+    let kg = faer::Mat::<f64>::from_fn(k0.nrows(), k0.ncols(), |i, j| k1[(i, j)] - k0[(i, j)]);
+    let ritz = buckling_factors(&k0, &kg, 1)[0];
+    let model = ring(None);
+    let dt_cr = factor(&model, &heat);
+    let fine = factor(&ring(Some(100)), &heat);
+    let classical = h / (alpha * r * (3.0 * (1.0 - 0.09f64)).sqrt());
+    println!(
+        "dT_cr (n = {n}): {dt_cr:.5} (20 elements, {:.1e}), {fine:.5} (100, {:.1e}), Ritz {ritz:.5}, classical {classical:.4}",
+        dt_cr / ritz - 1.0,
+        fine / ritz - 1.0
+    );
+    assert!(rel(dt_cr, ritz) < 5e-3 && rel(fine, ritz) < 1e-4);
+    assert!(rel(ritz, classical) < 1e-2);
+    let mut last = f64::INFINITY;
+    for f in [0.0, 0.1, 0.2, 0.3] {
+        let prestressed;
+        let loaded = if f == 0.0 {
+            &model
+        } else {
+            prestressed = model.prestressed(&heat.scaled(f * dt_cr)).unwrap();
+            &prestressed
+        };
+        let fl = flutter_at(loaded, 0.0, None);
+        let beta = fl.beta_cr.unwrap();
+        let c = prestressed_shell_flutter(&wall, &geom, n, 28, f * dt_cr * unit).unwrap();
+        println!(
+            "dT/dT_cr = {f}: beta_cr {beta:.5} (Ritz {:.5}, {:.1e}), modes {:?}",
+            c.beta,
+            beta / c.beta - 1.0,
+            fl.coalescing_modes
+        );
+        assert!(rel(beta, c.beta) < 2e-3, "{f}: {beta} vs {}", c.beta);
+        assert_eq!(fl.coalescing_modes, Some((1, 2)));
+        assert!(beta < last);
+        last = beta;
+    }
 }
