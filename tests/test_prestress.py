@@ -37,6 +37,13 @@ def test_heating_lowers_flutter_and_reports_thermal_buckling() -> None:
     assert cold["buckling_factor"] is None and cold["delta_t_cr"] is None
     assert hot["delta_t_cr"] == pytest.approx(closed, rel=1e-4)
     assert hot["buckling_factor"] * 9.49 == pytest.approx(hot["delta_t_cr"], rel=1e-9)
+    # the record carries the held expansion N11 = N22 = −E α h ΔT/(1 − ν), N12 = 0
+    held = -1.0e7 * 1.2e-5 * 0.1 * 9.49 / 0.7
+    r = hot["prestress_resultants"]
+    assert cold["prestress_resultants"] is None and len(r["elements"]) == 64
+    for c in ("n11", "n22"):
+        assert r[c] == pytest.approx([held, held], rel=1e-9)
+    assert max(abs(x) for x in r["n12"]) < 1e-9 * abs(held)
     # λ_cr 512.4 → 359.4 at 0.9 ΔT_cr (the reference Ritz: 512.65, 359.56).
     assert cold["lambda_cr"] == pytest.approx(512.65, rel=1e-3)
     assert hot["lambda_cr"] == pytest.approx(359.56, rel=1e-3)
