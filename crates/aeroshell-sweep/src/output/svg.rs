@@ -198,7 +198,7 @@ pub fn stability_svg(out: &RunOutput) -> io::Result<Option<String>> {
     };
     // (label, points) of each curve
     let mut sets: Vec<(String, Vec<&PointRecord>)> = Vec::new();
-    let minima: Vec<&PointRecord> = match out.critical.first() {
+    let shown: Vec<&PointRecord> = match out.critical.first() {
         Some(first) if first.over != key => out
             .critical
             .iter()
@@ -209,7 +209,7 @@ pub fn stability_svg(out: &RunOutput) -> io::Result<Option<String>> {
         _ => out.points.iter().collect(),
     };
     let over = out.critical.first().map(|c| c.over.as_str());
-    for p in minima {
+    for p in shown {
         let label: Vec<String> = p
             .params
             .0
