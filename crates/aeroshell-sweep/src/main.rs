@@ -40,7 +40,8 @@ struct Cli {
     /// No summary table and no progress bar.
     #[arg(long, short)]
     quiet: bool,
-    /// Also write mode shapes as modes_<index>.vtu.
+    /// Also write mode shapes as modes_<index>.vtu (natural, flutter and, with a
+    /// prestress, the lowest buckling mode and the prestress resultants).
     #[arg(long)]
     vtu: bool,
     /// V-g data: the loci of the points with coalescence diagrams go into results.json,
