@@ -911,7 +911,9 @@ fn compressed_cylinder_flutter_falls_as_the_ritz() {
 /// equilibrium N22 = −p R = 0); ends that both hold u hold its axial expansion, N11 =
 /// −E α h ΔT (isotropic), so its buckling is that of the axial load P = −E α h ΔT to
 /// round-off; ends that leave u free (S2) hold nothing, and a heated S2 cylinder has no
-/// compression to buckle. The clamps of the solved state also hold the radial growth:
+/// compression to buckle. On a cone between ends holding u, N11 r cos α is the end
+/// reaction C, with ∫ ε11 ds = 0 fixing C = −E α h ΔT L sin α cos α / ln(r2/r1) (the
+/// core's generator quadrature: observed 6e-16, asserted 1e-10). The clamps of the solved state also hold the radial growth:
 /// N22 → −(1 + ν) E α h ΔT at an end (−1.28 E α h ΔT at the first Gauss point), in a
 /// bending layer of length ≈ √(R h) decayed at mid-length, and its Poisson strain makes
 /// N11 = −E α h ΔT + ν ⟨N22⟩ more compressive (observed 1.6 %, asserted 2.5 %).
@@ -962,6 +964,40 @@ fn heated_cylinder_membrane_state_is_the_held_axial_expansion() {
             .flatten()
             .all(|x| x.abs() < 1e-9 * held)
     );
+    // A 20° cone between clamped ends: N22 = 0, the end reaction N11 r cos α = C
+    // constant along the generator, and C such that ∫ ε11 ds = ∫ (N11/(E h) + α ΔT) ds
+    // = 0: C = −E α h ΔT L / ∫ ds/(r cos α), r = r1 + s sin α.
+    let (r1, a) = (10.0, 20f64.to_radians());
+    let cone = Model::new(
+        Geometry::Cone {
+            length: l,
+            radius: r1,
+            semi_vertex_deg: 20.0,
+        },
+        Laminate::single(hot, h).unwrap(),
+        Boundary::all(EdgeCondition::Clamped),
+        ModelOptions {
+            n: Some(8),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let c = -held * l * a.sin() * a.cos() / ((r1 + l * a.sin()) / r1).ln();
+    let cone_field = cone.prestress_field(&heat).unwrap();
+    let nx = cone.mesh().nx();
+    let order = cone.quadrature_order();
+    let rule = aeroshell::element::gauss_legendre(order);
+    let mut worst = 0.0f64;
+    for e in 0..nx {
+        for (p, &(xi, _)) in rule.iter().enumerate() {
+            let s = l * (e as f64 + 0.5 * (xi + 1.0)) / nx as f64;
+            let v = cone_field.resultants.at(e, p);
+            worst = worst.max(rel(v[0] * (r1 + s * a.sin()) * a.cos(), c));
+            assert!(v[1].abs() < 1e-9 * held && v[2].abs() < 1e-9 * held);
+        }
+    }
+    println!("cone: N11 r cos(alpha) = C within {worst:.1e} (C = {c:.6})");
+    assert!(worst < 1e-10);
     let solved = clamped.prestress_field(&Prestress::thermal(dt)).unwrap();
     let means = solved.resultants.element_means();
     let (end, mid) = (solved.resultants.at(0, 0), means[means.len() / 2]);
