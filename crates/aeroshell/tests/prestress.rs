@@ -913,7 +913,8 @@ fn compressed_cylinder_flutter_falls_as_the_ritz() {
 /// round-off; ends that leave u free (S2) hold nothing, and a heated S2 cylinder has no
 /// compression to buckle. On a cone between ends holding u, N11 r cos α is the end
 /// reaction C, with ∫ ε11 ds = 0 fixing C = −E α h ΔT L sin α cos α / ln(r2/r1) (the
-/// core's generator quadrature: observed 6e-16, asserted 1e-10). The clamps of the solved state also hold the radial growth:
+/// core's generator quadrature: observed 6e-16, asserted 1e-10). The clamps of the
+/// solved state also hold the radial growth:
 /// N22 → −(1 + ν) E α h ΔT at an end (−1.28 E α h ΔT at the first Gauss point), in a
 /// bending layer of length ≈ √(R h) decayed at mid-length, and its Poisson strain makes
 /// N11 = −E α h ΔT + ν ⟨N22⟩ more compressive (observed 1.6 %, asserted 2.5 %).
