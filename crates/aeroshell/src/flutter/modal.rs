@@ -75,6 +75,13 @@ const DEGENERATE: f64 = 1e-9;
 /// mode: round-off on a rigid mode stays far below it, the lowest elastic mode far above.
 const RIGID_SHARE: f64 = 1e-7;
 
+/// The largest ω² that [`RIGID_SHARE`] is a share of is taken over this many lowest
+/// modes: a complete basis reaches the top of the discrete spectrum (the in-plane modes
+/// of a fine ring lie at 10⁷ × its lowest bending ω²), which would lift the bar above
+/// elastic modes, while the round-off on a rigid mode scales with the top itself and
+/// stays far below the share of the 120th.
+const RIGID_REFERENCE_MODES: usize = 120;
+
 /// A rigid mode whose share of w ([`Model::w_fraction`]) is below this carries no
 /// transverse displacement (an axial translation) and is dropped from the basis.
 const NO_W: f64 = 1e-6;
@@ -171,7 +178,12 @@ impl ModalBasis {
     /// free u) is dropped; one carrying w means the structure is unconstrained; on a
     /// strip, modes of other circumferential harmonics are left out.
     pub fn new(model: &Model, modes: &Modes) -> Result<Self> {
-        let wmax = modes.omega2.iter().copied().fold(0.0, f64::max);
+        let wmax = modes
+            .omega2
+            .iter()
+            .take(RIGID_REFERENCE_MODES)
+            .copied()
+            .fold(0.0, f64::max);
         let mut kept = Vec::new();
         let mut dropped = Vec::new();
         let mut rigid_w = 0;
