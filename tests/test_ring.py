@@ -48,7 +48,8 @@ def test_harmonic_is_the_default() -> None:
     assert m.ring_waves == 12 and m.standing_ring and m.mesh_size == (6, 1)
     strip = ae.Model(CYLINDER, WALL, SS, nx=6, ny=4, n=12, circumferential_model="symmetric_strip")
     assert strip.ring_waves is None and not strip.standing_ring
-    # Twenty ring elements along the generator by default.
+    # One ring element per expected half-wave along the generator, at least 20 (this short
+    # cylinder: 15.3 half-waves).
     assert ae.Model(CYLINDER, WALL, SS, n=12).mesh_size == (20, 1)
 
 

@@ -211,8 +211,11 @@ pub fn along_generator(flow_angle_deg: f64) -> bool {
     flow_angle_deg.to_radians().sin().abs() <= 1e-12
 }
 
-/// Ring elements along the generator by default ([`ModelOptions::default_mesh`]).
+/// Ring elements along the generator by default at least ([`ModelOptions::default_mesh`]).
 pub const RING_DEFAULT_NX: usize = 20;
+
+/// Ring elements along the generator by default at most.
+const RING_MAX_NX: usize = 128;
 
 /// Mesh and discretisation knobs; `None` picks the converged default.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
@@ -237,7 +240,13 @@ pub struct ModelOptions {
 impl ModelOptions {
     /// Default mesh (nx, ny) for a geometry, circumferential model and wall thickness `h`.
     ///
-    /// Shells of revolution: a fixed strip mesh. Plates: 8 elements along the shorter
+    /// Shells of revolution: a fixed strip mesh; a ring one element per expected
+    /// half-wave along the generator (the estimate below on its length and the smallest
+    /// circumferential radius of curvature, r₁ / cos α at a cone's small end), at least
+    /// 20 and at most 128: the seed's Fig. 6 cylinder (L = 40, R = 20, h = 0.04) gets 26,
+    /// the Figs. 10–11 cones (L = 61.37, r₁ = 7.55, h = 0.051) 58, where the fluttering
+    /// pair at n = 2–4 is a high axial mode (modes 26–41) that 20 elements leave 20–40 %
+    /// off. Plates: 8 elements along the shorter
     /// side and as many more along the longer one as keep them square (8 × 16 for a 2 : 1
     /// plate; at most 64): a 10 × 20 clamped aluminium plate's β_cr is 0.06 % from the
     /// 16 × 32 value on 8 × 16, 0.9 % on 8 × 8. Curved panels: at least that, and 4
@@ -260,7 +269,7 @@ impl ModelOptions {
                 CircumferentialModel::Full => (20, 48),
                 CircumferentialModel::Harmonic
                 | CircumferentialModel::HarmonicStanding
-                | CircumferentialModel::HarmonicPair => (RING_DEFAULT_NX, 1),
+                | CircumferentialModel::HarmonicPair => (ring_elements(geometry, thickness), 1),
             };
         }
         let (l1, l2, radius) = match *geometry {
@@ -305,15 +314,37 @@ fn square_elements(side: f64, other: f64) -> usize {
     ((8.0 * side / other).ceil() as usize).clamp(8, 64)
 }
 
+/// Expected half-waves of the lowest bending modes along a side of a curved shell, the
+/// shallow-shell estimate side/π · (12(1 − ν²))^¼ / √(R h) with ν = 0.3; `None` when the
+/// data are not finite and positive.
+fn half_waves(side: f64, radius: f64, thickness: f64) -> Option<f64> {
+    let rh = radius * thickness;
+    (side > 0.0 && rh > 0.0 && rh.is_finite() && side.is_finite())
+        .then(|| side / PI * (12.0 * (1.0 - 0.09f64)).powf(0.25) / rh.sqrt())
+}
+
 /// Elements along a curved panel's side: max(8, ⌈4 × expected half-waves⌉) (see
 /// [`ModelOptions::default_mesh`]); 8 when the data are not finite and positive.
 fn panel_elements(side: f64, radius: f64, thickness: f64) -> usize {
-    let rh = radius * thickness;
-    if !(side > 0.0 && rh > 0.0 && rh.is_finite() && side.is_finite()) {
-        return 8;
-    }
-    let half_waves = side / PI * (12.0 * (1.0 - 0.09f64)).powf(0.25) / rh.sqrt();
-    ((4.0 * half_waves).ceil() as usize).clamp(8, 64)
+    half_waves(side, radius, thickness).map_or(8, |w| ((4.0 * w).ceil() as usize).clamp(8, 64))
+}
+
+/// Ring elements along the generator of a shell of revolution: ⌈expected half-waves⌉
+/// within [`RING_DEFAULT_NX`] … [`RING_MAX_NX`] (see [`ModelOptions::default_mesh`]);
+/// [`RING_DEFAULT_NX`] when the data are not finite and positive.
+fn ring_elements(geometry: &Geometry, thickness: f64) -> usize {
+    let (length, radius) = match *geometry {
+        Geometry::Cylinder { length, radius } => (length, radius),
+        Geometry::Cone {
+            length,
+            radius,
+            semi_vertex_deg,
+        } => (length, radius / semi_vertex_deg.to_radians().cos()),
+        _ => return RING_DEFAULT_NX,
+    };
+    half_waves(length, radius, thickness).map_or(RING_DEFAULT_NX, |w| {
+        (w.ceil() as usize).clamp(RING_DEFAULT_NX, RING_MAX_NX)
+    })
 }
 
 /// A meshed, constrained structure and its assembled K and M.

@@ -835,7 +835,7 @@ fn curved_panels_and_strips_take_a_prestress() {
 /// and compression lowers ω_m² by N11 (mπ/L)²/(ρh), m² times more for m = 2: the pair
 /// closes (ω2/ω1 = 1.054 → 1.019 at 0.2) and at 0.4 the m = 2 mode has crossed below
 /// m = 1, so β_cr falls steeply (β* 384 → 55 at 0.4 on the default search). This is the
-/// cylinder's physics, not a defect. On the default 20 ring elements the four lowest
+/// cylinder's physics, not a defect. On the default ring (26 elements) the four lowest
 /// frequencies agree with the Ritz to 3e-6 (mode 4, the cubic Hermite O(h⁴) error;
 /// asserted 1e-5) and β_cr of the default search to 1e-3.
 #[test]
@@ -1021,7 +1021,7 @@ fn heated_cylinder_membrane_state_is_the_held_axial_expansion() {
 /// (3.6e-3 above) to 100 (6.6e-5; asserted 5e-3 and 1e-4), 0.10 % above the classical
 /// h/(α R √(3(1 − ν²))) = 186.22 (asserted 1 %). The flutter pair m = 1, 2 is long:
 /// β_cr at 0, 0.1, 0.2, 0.3 of ΔT_cr (115.7 → 15.7) falls as the pair closes; on the
-/// default 20 elements it is 1.4–1.6e-3 above the Ritz on 28 functions (the clamped
+/// 20 elements it is 1.4–1.6e-3 above the Ritz on 28 functions (the clamped
 /// ends' mesh error: 4e-4 on the 30 of the case's mesh check; asserted 2e-3).
 #[test]
 fn heated_clamped_cylinder_flutter_and_buckling_as_the_ritz() {
@@ -1058,7 +1058,7 @@ fn heated_clamped_cylinder_flutter_and_buckling_as_the_ritz() {
     );
     let kg = faer::Mat::<f64>::from_fn(k0.nrows(), k0.ncols(), |i, j| k1[(i, j)] - k0[(i, j)]);
     let ritz = buckling_factors(&k0, &kg, 1)[0];
-    let model = ring(None);
+    let model = ring(Some(20));
     let dt_cr = factor(&model, &heat);
     let fine = factor(&ring(Some(100)), &heat);
     let classical = h / (alpha * r * (3.0 * (1.0 - 0.09f64)).sqrt());

@@ -303,7 +303,7 @@ fn ritz_truncated(
     (hi, c.pair)
 }
 
-/// Simply supported ends, the default ring (20 elements along the generator; `Harmonic`
+/// Simply supported ends, a ring of 20 elements along the generator (`Harmonic`
 /// is the standing family on these mirror-symmetric walls): the lowest four frequencies
 /// against the Ritz solution (exact cos nθ, converged to ≤ 1e-9), for the steel cylinder
 /// at n = 2, 9, 16, 30, graphite–epoxy [0/90]s and unsymmetric [0/90] cylinders (B11,
@@ -342,7 +342,7 @@ fn simply_supported_frequencies_match_ritz() {
     ];
     for (name, shell, ns, tol) in cases {
         for n in ns {
-            let m = shell.ring(SimplySupported, n, None);
+            let m = shell.ring(SimplySupported, n, Some(20));
             assert!(m.is_standing_ring(), "{name}");
             let fe = frequencies(&m, 4);
             let rz = shell_frequencies(&shell.wall, &shell.ritz, n, shell.terms, 4);
@@ -362,7 +362,7 @@ fn simply_supported_frequencies_match_ritz() {
 /// the Ritz solution, for the steel cylinder at n = 9, 16, the [0/90]s cylinder at n = 12,
 /// the seed cone at n = 5 and the [0/90/0] T300 cones at n = 2. The clamped ends carry
 /// bending boundary layers of width ≈ 0.76 √(R h) (0.68 on the cylinders), which the
-/// default 20 elements (2.0 long there) do not resolve: observed 4e-5 … 1.1e-3 on the
+/// 20 elements (2.0 long there) do not resolve: observed 4e-5 … 1.1e-3 on the
 /// cylinders and up to 3.3e-3 on the seed cone (tolerance 5e-3). With 80 elements on the
 /// cylinders and 160 on the cones (from 40 elements on the error falls as h⁴, ratios
 /// 15–16 per halving) they are ≤ 5.7e-6 (tolerance 1.5e-5).
@@ -383,7 +383,7 @@ fn clamped_frequencies_match_ritz() {
     ];
     for (name, shell, n, fine) in cases {
         let rz = shell_frequencies(&shell.wall, &shell.ritz_geom(Clamped), n, shell.terms, 4);
-        for (nx, tol) in [(None, 5e-3), (Some(fine), 1.5e-5)] {
+        for (nx, tol) in [(Some(20), 5e-3), (Some(fine), 1.5e-5)] {
             let fe = frequencies(&shell.ring(Clamped, n, nx), 4);
             let e: Vec<f64> = fe.iter().zip(&rz).map(|(a, b)| signed(*a, *b)).collect();
             println!("{name} clamped n = {n}, nx = {nx:?}: rel {}", sci(&e));
@@ -448,14 +448,14 @@ fn pair_on_a_mirror_symmetric_wall_is_the_standing_family_twice() {
 /// 1e-12: the same truncation of the same problem, so they differ by the discretisation
 /// of those modes only. (On the steel cylinder at n = 9 both use 8: the 12-mode Ritz
 /// truncation coalesces first between its top two modes, an artefact the ring's search
-/// leaves out as untrusted.) Simply supported on the default 20 elements: steel cylinder
+/// leaves out as untrusted.) Simply supported on 20 elements: steel cylinder
 /// n = 9, 16 (observed 6.5e-7, 7.3e-8; tolerance 2e-6), [0/90]s cylinder n = 12 (1.4e-5;
 /// 3e-5), seed cone n = 5 (5.0e-6; 1.5e-5); clamped on 80 (cylinder) and 160 (cone)
 /// elements, which resolve the end layers (see `clamped_frequencies_match_ritz`): steel
 /// cylinder n = 16, seed cone n = 5 (1.1e-5, 4.4e-6; 3e-5).
 #[test]
 fn flutter_on_a_fixed_basis_matches_the_truncated_ritz() {
-    let ss = |name, shell, n, modes, tol| (name, shell, SimplySupported, n, None, modes, tol);
+    let ss = |name, shell, n, modes, tol| (name, shell, SimplySupported, n, Some(20), modes, tol);
     let clamped = |name, shell, n, nx, tol| (name, shell, Clamped, n, Some(nx), 12, tol);
     let cases = [
         ss("steel cylinder", steel_cylinder(), 9, 8, 2e-6),
@@ -799,7 +799,7 @@ fn beta_cr_on_a_wide_ring_basis_is_the_onset() {
     let shell = steel_cylinder();
     let n = 18;
     let (rb, _) = shell_flutter_beta(&shell.wall, &shell.ritz, n, shell.terms);
-    let m = shell.ring(SimplySupported, n, None);
+    let m = shell.ring(SimplySupported, n, Some(20));
     for k in [40, 60, 90] {
         let r = m.flutter(&Flow::default(), &fixed_basis(k, 0.0)).unwrap();
         let b = r.beta_cr.unwrap();
@@ -834,4 +834,60 @@ fn pair_on_a_mirror_symmetric_wall_has_the_standing_onset() {
     );
     assert!(pair.warnings.is_empty(), "{:?}", pair.warnings);
     assert!(rel(pair.beta_cr.unwrap(), standing.beta_cr.unwrap()) < 1e-8);
+}
+
+/// The default ring mesh: one element per expected half-wave along the generator,
+/// L/π · (12(1 − ν²))^¼ / √(R h) with R the smallest circumferential radius of curvature
+/// (r₁ / cos α on a cone), at least 20 and at most 128.
+#[test]
+fn default_ring_mesh_follows_the_half_wave_estimate() {
+    use aeroshell::CircumferentialModel::{Harmonic, HarmonicPair, HarmonicStanding};
+    let fig6 = Geometry::Cylinder {
+        length: 40.0,
+        radius: 20.0,
+    };
+    let cone = Geometry::Cone {
+        length: 61.37,
+        radius: 7.55,
+        semi_vertex_deg: 5.0,
+    };
+    let short = Geometry::Cylinder {
+        length: 15.0,
+        radius: 8.0,
+    };
+    let thin = Geometry::Cylinder {
+        length: 400.0,
+        radius: 20.0,
+    };
+    for circ in [Harmonic, HarmonicStanding, HarmonicPair] {
+        assert_eq!(ModelOptions::default_mesh(&fig6, circ, 0.04), (26, 1));
+        assert_eq!(ModelOptions::default_mesh(&cone, circ, 0.051), (58, 1));
+        assert_eq!(ModelOptions::default_mesh(&short, circ, 0.04), (20, 1));
+        assert_eq!(ModelOptions::default_mesh(&thin, circ, 0.04), (128, 1));
+    }
+}
+
+/// Every mode of a fine ring is a basis like any other: its top (the in-plane modes,
+/// ω² up to 10⁸ × the lowest bending ω² on 60 elements) does not make the lowest modes
+/// look rigid, and the complete basis gives the boundary the bases converge to (steel
+/// cylinder, n = 6, 60 elements, 362 DOFs: β_g 525.8, 557.10, 557.129 on 120, 180, 240
+/// modes, 557.130 on all; asserted 1e-5 against 240).
+#[test]
+fn a_complete_fine_ring_basis_keeps_its_lowest_modes() {
+    let shell = steel_cylinder();
+    let m = shell.ring(SimplySupported, 6, Some(60));
+    let (w, _) = m.modes(m.dofs(), &EigenOptions::default()).unwrap();
+    assert!(
+        w.omega2[w.len() - 1] > 1e7 * w.omega2[0],
+        "spread {:e}",
+        w.omega2[w.len() - 1] / w.omega2[0]
+    );
+    let all = m
+        .flutter(&Flow::default(), &fixed_basis(m.dofs(), 0.01))
+        .unwrap();
+    let some = m
+        .flutter(&Flow::default(), &fixed_basis(240, 0.01))
+        .unwrap();
+    let (a, b) = (all.beta_g.unwrap(), some.beta_g.unwrap());
+    assert!(((a - b) / a).abs() < 1e-5, "{a} vs {b}");
 }
