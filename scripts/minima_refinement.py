@@ -12,6 +12,7 @@ the largest change per case.
 from __future__ import annotations
 
 import json
+import math
 import re
 import subprocess
 import sys
@@ -20,8 +21,6 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "out" / "minima_refinement"
 DEFAULT = sorted(ROOT.glob("cases/fig0[89]_*.toml")) + sorted(ROOT.glob("cases/fig1[01]_*.toml"))
-# Default meshes (aeroshell::ModelOptions::default_mesh): a ring 20 elements along the
-# generator, a symmetric strip 20 x 4.
 RING = {"harmonic", "harmonic_standing", "harmonic_pair"}
 
 
@@ -49,8 +48,11 @@ def main() -> int:
     worst_all = 0.0
     for case in cases:
         ring = model_of(case.read_text()) in RING
-        fine = "nx = 30\n" if ring else "nx = 30\nny = 6\n"
         coarse = run(case, "", "default")
+        # The default mesh of the case (its points' mesh without the check), 1.5 x finer.
+        p0 = coarse["points"][0]
+        nx, ny = math.ceil(1.5 * p0["mesh_nx"]), math.ceil(1.5 * p0["mesh_ny"])
+        fine = f"nx = {nx}\n" if ring else f"nx = {nx}\nny = {ny}\n"
         refined = run(case, fine, "refined")
         worst = 0.0
         for a, b in zip(coarse["critical"], refined["critical"]):
