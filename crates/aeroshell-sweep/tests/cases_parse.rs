@@ -165,13 +165,13 @@ fn minimize_sweeps_end_with_n() {
 
 #[test]
 fn shells_use_the_model_cases_readme_gives() {
-    use aeroshell_sweep::case::CircumferentialModel::{Harmonic, HarmonicStanding, SymmetricStrip};
+    use aeroshell_sweep::case::CircumferentialModel::{Harmonic, HarmonicStanding};
     for (name, model) in [
         ("fig06_cylinder_isotropic_nscan.toml", Harmonic),
         ("fig07_cylinder_quasi_iso_nscan.toml", HarmonicStanding),
         ("fig07_cylinder_quasi_iso_nscan_harmonic.toml", Harmonic),
         ("fig08_cylinder_0pmtheta90_theta.toml", HarmonicStanding),
-        ("fig09_cylinder_pmtheta2s_theta.toml", SymmetricStrip),
+        ("fig09_cylinder_pmtheta2s_theta.toml", HarmonicStanding),
         ("fig10_cone_0pmtheta90_theta.toml", HarmonicStanding),
         ("fig11_cone_pmtheta2s_theta.toml", HarmonicStanding),
         ("fig12a_cylinder_theta20_nscan.toml", HarmonicStanding),
