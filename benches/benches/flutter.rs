@@ -7,10 +7,10 @@
 //! symmetric strip (`nx = 10, ny = 1`) and on the default strip (20 × 4).
 //!
 //! `flutter_parts` splits the 6 × 6 plate's search on the 48-mode basis it converges
-//! with: natural modes (sparse and dense path), the modal reduction, one coalescence
-//! march to the first onset, one 48 × 48 nonsymmetric eigenvalue solve (the march's
-//! unit of work; faer's `eigenvalues` and aeroshell's eigenvalues-only QR), and
-//! `flutter_with_modes` with the basis fixed to 48. Before it, a plain timing loop
+//! with: natural modes (sparse and dense path), the modal reduction, one 48 × 48
+//! nonsymmetric eigenvalue solve at the first onset (the march's unit of work; faer's
+//! `eigenvalues` and aeroshell's eigenvalues-only QR), and `flutter_with_modes` with the
+//! basis fixed to 48. Before it, a plain timing loop
 //! (min of 20 runs) prints both kernels on the 27, 60 and 120-mode reduced matrices.
 
 #[path = "common/mod.rs"]
@@ -19,7 +19,7 @@ mod common;
 use aeroshell::Model;
 use aeroshell::eigen::nonsymmetric::{NonsymmetricWork, eigenvalues_into};
 use aeroshell::eigen::{EigenMethod, EigenOptions};
-use aeroshell::flutter::{CoalescenceSearch, Flow, FlutterOptions, Reduced, Stop, coalescences};
+use aeroshell::flutter::{Flow, FlutterOptions, Reduced};
 use criterion::{Criterion, criterion_group};
 use faer::{Mat, c64};
 use std::hint::black_box;
@@ -77,26 +77,27 @@ fn bench(c: &mut Criterion) {
         b.iter(|| Reduced::new(&model, black_box(&modes), &flow).expect("reduce"))
     });
     let red = Reduced::new(&model, &modes, &flow).expect("reduce");
-    let wmax = red.modes.omega2.iter().copied().fold(0.0, f64::max);
-    let search = CoalescenceSearch {
-        beta_max: 4.0 * wmax / red.ka.norm_l2(),
-        refine_tolerance: opts.refine_tolerance,
-        record_loci: false,
-        stop: Stop::AtG,
-        trusted: (opts.trusted_fraction * red.len() as f64).ceil() as usize,
-        g: 0.0,
+    let fixed = FlutterOptions {
+        modes: Some(n),
+        ..opts
     };
-    let (found, _) = coalescences(&red.modes.omega2, red.ka.as_ref(), &search).expect("march");
-    let beta_cr = found.first().map_or(1.0, |c| c.beta_onset);
+    // The first onset of any strength (g = 0) on the 48-mode basis.
+    let first = model
+        .flutter_with_modes(
+            &modes,
+            info.clone(),
+            &flow,
+            &FlutterOptions {
+                structural_damping_g: Some(0.0),
+                ..fixed
+            },
+        )
+        .expect("flutter");
+    let beta_cr = first.coalescences.first().map_or(1.0, |c| c.beta_onset);
     eprintln!(
         "plate 6x6, {} kept modes: first onset beta = {beta_cr}",
         red.len()
     );
-    g.bench_function("march_first_onset48", |b| {
-        b.iter(|| {
-            coalescences(black_box(&red.modes.omega2), red.ka.as_ref(), &search).expect("march")
-        })
-    });
     let a = Mat::from_fn(red.len(), red.len(), |i, j| {
         beta_cr * red.ka[(i, j)] + if i == j { red.modes.omega2[i] } else { 0.0 }
     });
@@ -115,10 +116,6 @@ fn bench(c: &mut Criterion) {
         })
     });
     kernel_sizes(&model, &flow, beta_cr);
-    let fixed = FlutterOptions {
-        modes: Some(n),
-        ..opts
-    };
     g.bench_function("flutter_with_modes48", |b| {
         b.iter(|| {
             model

@@ -30,10 +30,11 @@
 //! assert!((lambda - 512.6).abs() < 0.003 * 512.6, "lambda_cr = {lambda}");
 //! assert_eq!(r.coalescing_modes, Some((1, 2)));
 //!
-//! // A flow-angle sweep shares the natural modes and their projections.
+//! // A flow-angle sweep shares the natural modes and their projections; each point
+//! // stops at its boundary β_g (`Some(1.0)` × β_g) at the options' structural damping.
 //! let bases = FlutterBases::new(&plate, &FlutterOptions::default())?;
 //! let at = |psi: f64| {
-//!     bases.flutter(&Flow { flow_angle_deg: psi, ..Flow::default() })
+//!     bases.flutter_at(&Flow { flow_angle_deg: psi, ..Flow::default() }, Some(1.0), None)
 //!         .map(|r| r.beta_cr.expect("flutter"))
 //! };
 //! // A square isotropic plate: flow along x and along y give the same boundary.

@@ -1,12 +1,10 @@
 //! Flutter boundaries of plates against the literature and independent Ritz solutions.
 
 use super::reference::Wall;
-use super::reference::damping::{TwoDof, proportional_boundary, vanishing_damping_limit};
+use super::reference::damping::{proportional_boundary, vanishing_damping_limit};
 use super::reference::ritz_plate::plate_flutter;
 use super::support::*;
-use aeroshell::flutter::{
-    AeroDamping, DampedBoundary, Flow, FlutterOptions, FlutterResult, damped_boundary,
-};
+use aeroshell::flutter::{AeroDamping, Flow, FlutterOptions, FlutterResult};
 use aeroshell::laminate::Laminate;
 use aeroshell::mesh::EdgeCondition;
 
@@ -378,9 +376,11 @@ fn search_stops_at_beta_g_unless_extended() {
     for (name, model) in [("plate", &plate), ("cylinder", &cylinder)] {
         let bases = FlutterBases::new(model, &opts).unwrap();
         let flow = Flow::default();
-        let at = bases.flutter(&flow).unwrap();
-        let past = bases.flutter_extended(&flow, Some(1.5)).unwrap();
-        let all = bases.flutter_extended(&flow, None).unwrap();
+        let at = bases
+            .flutter_at(&flow, opts.extend_past_boundary, None)
+            .unwrap();
+        let past = bases.flutter_at(&flow, Some(1.5), None).unwrap();
+        let all = bases.flutter_at(&flow, None, None).unwrap();
         let beta_g = at.beta_g.expect("a boundary");
         println!(
             "{name}: beta_cr {:?} beta_g {beta_g}, humps {:?}; {} / {} / {} intervals",
@@ -659,161 +659,10 @@ fn turning_plate_and_flow_together_changes_nothing() {
     }
 }
 
-/// Two-mode systems shaped like the SS square plate's first coalescence (ω1² = 1,
-/// ω2² = 6.25: its (1,1) and (2,1) modes have ω2/ω1 = 5/2): piston theory's antisymmetric
-/// coupling K = [[0, 1], [−1, 0]] of simply supported modes, and a coupling with a
-/// diagonal (as the curvature correction or a clamped edge gives).
-const TWO_MODE_OMEGA2: [f64; 2] = [1.0, 6.25];
-const TWO_MODE_COUPLINGS: [[[f64; 2]; 2]; 2] =
-    [[[0.0, 1.0], [-1.0, 0.0]], [[0.3, 1.0], [-0.8, -0.4]]];
-
-/// `damped_boundary` on a two-mode system: the production search limit
-/// 4 max ω² / ‖K‖₂, the default refinement, no undamped intervals to guide the probes.
-fn two_mode_damped(k: [[f64; 2]; 2], c0: [f64; 2], flow: &Flow) -> DampedBoundary {
-    let ka = faer::Mat::from_fn(2, 2, |i, j| k[i][j]);
-    let c0 = faer::Mat::from_fn(2, 2, |i, j| if i == j { c0[i] } else { 0.0 });
-    let beta_max = 4.0 * TWO_MODE_OMEGA2[1] / ka.norm_l2();
-    damped_boundary(
-        &TWO_MODE_OMEGA2,
-        ka.as_ref(),
-        c0.as_ref(),
-        flow,
-        &[],
-        beta_max,
-        FlutterOptions::default().refine_tolerance,
-        2,
-        0.0,
-    )
-    .unwrap()
-}
-
-/// The Routh–Hurwitz boundary of the same system, searched over the same range.
-fn two_mode_hurwitz(k: [[f64; 2]; 2], c: [f64; 2]) -> f64 {
-    let beta_max = 4.0 * TWO_MODE_OMEGA2[1] / faer::Mat::from_fn(2, 2, |i, j| k[i][j]).norm_l2();
-    TwoDof {
-        omega2: TWO_MODE_OMEGA2,
-        k,
-        c,
-    }
-    .hurwitz_boundary(beta_max)
-    .expect("a Routh-Hurwitz boundary")
-}
-
-/// Aerodynamic damping only, C = μ c I, on two modes: `damped_boundary` (companion-form
-/// QR roots, bisection) against the first β where the closed-form quartic
-/// det(s² I + s C + Ω² + β K) fails Routh–Hurwitz (own scan and bisection), and the
-/// seed's eq. 16 value, exact for C = μ c I (each eigenvalue λ of Ω² + βK gives
-/// s² + μc s + λ = 0, neutral where Im² λ / Re λ = (μc)²), against the same. For the
-/// antisymmetric coupling Routh–Hurwitz also matches the closed form
-/// β = √(Δ² + (μc)² S)/k, Δ = (ω2² − ω1²)/2, S = (ω1² + ω2²)/2, to 1e-12. Tolerance 2e-6:
-/// both searches stop within the refine tolerance 1e-6 above the crossing, and the growth
-/// threshold (Re s > 1e-10 ω_max) adds little (measured ≤ 6e-7 in all; before eq. 16 was
-/// refined it was the first probe past the crossing, 1.3 % high).
-#[test]
-fn damped_boundary_matches_routh_hurwitz_with_aerodynamic_damping() {
-    for k in TWO_MODE_COUPLINGS {
-        for (mu, c) in [(0.01, 1.0), (0.1, 1.0), (0.5, 2.0)] {
-            let g = mu * c;
-            let flow = Flow {
-                damping: Some(AeroDamping::Mu(mu)),
-                ..Default::default()
-            };
-            let d = two_mode_damped(k, [c, c], &flow);
-            let rh = two_mode_hurwitz(k, [g, g]);
-            let (beta, eq16) = (d.beta.unwrap(), d.beta_eq16.unwrap());
-            println!(
-                "K {k:?}, mu c = {g}: Routh-Hurwitz {rh:.10}, damped {beta:.10}, eq. 16 {eq16:.10}"
-            );
-            if k[0][0] == 0.0 && k[1][1] == 0.0 {
-                let [w1, w2] = TWO_MODE_OMEGA2;
-                let (delta, s) = (0.5 * (w2 - w1), 0.5 * (w1 + w2));
-                let closed = (delta * delta + g * g * s).sqrt() / k[0][1].abs();
-                assert!(rel(rh, closed) < 1e-12, "RH {rh} closed form {closed}");
-            }
-            assert!(rel(beta, rh) < 2e-6, "damped {beta} RH {rh}");
-            assert!(rel(eq16, rh) < 2e-6, "eq. 16 {eq16} RH {rh}");
-        }
-    }
-}
-
-/// Uniform modal structural damping, C = diag(2ζω1, 2ζω2), no aerodynamic damping:
-/// `damped_boundary` against the Routh–Hurwitz boundary of the closed-form quartic for
-/// ζ = 0.05 … 1e-3. Tolerance 2e-6 as for aerodynamic damping (measured ≤ 8e-7; before the
-/// growth threshold was lowered to 1e-10 ω_max the error grew as 2.5e-8/ζ: 2.6e-5 at 1e-3).
-#[test]
-fn damped_boundary_matches_routh_hurwitz_with_modal_damping() {
-    let w = TWO_MODE_OMEGA2.map(f64::sqrt);
-    for k in TWO_MODE_COUPLINGS {
-        for zeta in [0.05, 0.02, 5e-3, 1e-3] {
-            let flow = Flow {
-                damping_ratio: zeta,
-                ..Default::default()
-            };
-            let beta = two_mode_damped(k, [0.0, 0.0], &flow).beta.unwrap();
-            let rh = two_mode_hurwitz(k, [2.0 * zeta * w[0], 2.0 * zeta * w[1]]);
-            println!("K {k:?}, zeta {zeta}: Routh-Hurwitz {rh:.10}, damped {beta:.10}");
-            assert!(rel(beta, rh) < 2e-6, "zeta {zeta}: damped {beta} RH {rh}");
-        }
-    }
-}
-
-/// Ziegler–Bolotin paradox on two modes: as uniform modal damping ζ → 0 the damped
-/// boundary tends to the closed-form limit √(c1 c2)|p2 − p1| = (c1 + c2) κ β (derived from
-/// Routh–Hurwitz in `reference::damping::TwoDof::vanishing_damping_limit`), below the
-/// undamped coalescence |p2 − p1| = 2κβ; for the antisymmetric coupling by the factor
-/// 2√(ω1 ω2)/(ω1 + ω2) = 0.9035 (ω2/ω1 = 2.5). Checked: the factor (1e-12); the first-order
-/// N-mode criterion of `reference::damping::vanishing_damping_limit` (left/right
-/// eigenvectors, used on the plate below) gives the same limit (1e-9); the Routh–Hurwitz
-/// boundary approaches it at the derived rate ζ² (the ratio of the distances at ζ = 1e-2
-/// and 1e-3 within 5 % of 100); `damped_boundary` at ζ = 1e-4 is within 3e-6 of it
-/// (refinement 1e-6, distance O(ζ²) = 2e-8, and the growth threshold; measured 1.0e-6 and
-/// 5e-7).
-/// Damping proportional to the identity has no such effect (`..._aerodynamic_damping`:
-/// μ → 0 gives back the coalescence).
-#[test]
-fn small_modal_damping_destabilises_below_the_coalescence() {
-    let w = TWO_MODE_OMEGA2.map(f64::sqrt);
-    for k in TWO_MODE_COUPLINGS {
-        let sys = |zeta: f64| TwoDof {
-            omega2: TWO_MODE_OMEGA2,
-            k,
-            c: [2.0 * zeta * w[0], 2.0 * zeta * w[1]],
-        };
-        let coalescence = sys(1.0).coalescence().unwrap();
-        let limit = sys(1.0).vanishing_damping_limit().unwrap();
-        let ka = faer::Mat::from_fn(2, 2, |i, j| k[i][j]);
-        let d = faer::Mat::from_fn(2, 2, |i, j| if i == j { 2.0 * w[i] } else { 0.0 });
-        let first_order =
-            vanishing_damping_limit(&TWO_MODE_OMEGA2, &ka, &d, 2.0 * coalescence, 256).unwrap();
-        let rh: Vec<f64> = [1e-2, 1e-3].map(|z| two_mode_hurwitz(k, sys(z).c)).to_vec();
-        let damped = two_mode_damped(
-            k,
-            [0.0, 0.0],
-            &Flow {
-                damping_ratio: 1e-4,
-                ..Default::default()
-            },
-        )
-        .beta
-        .unwrap();
-        println!(
-            "K {k:?}: coalescence {coalescence:.8}, limit {limit:.8} ({:.5}), first order {first_order:.8}, RH(1e-2, 1e-3) {rh:?}, damped(1e-4) {damped:.8}",
-            limit / coalescence
-        );
-        assert!(limit < 0.95 * coalescence);
-        if k[0][0] == 0.0 && k[1][1] == 0.0 {
-            let factor = 2.0 * (w[0] * w[1]).sqrt() / (w[0] + w[1]);
-            assert!(rel(limit / coalescence, factor) < 1e-12);
-        }
-        assert!(rel(first_order, limit) < 1e-9, "first order {first_order}");
-        let rate = (rh[0] - limit) / (rh[1] - limit);
-        assert!(rh[1] > limit && rel(rate, 100.0) < 0.05, "rate {rate}");
-        assert!(rel(damped, limit) < 3e-6, "damped {damped} limit {limit}");
-    }
-}
-
 /// Uniform modal damping ζ = 0.02 puts the SS plate's damped boundary 15 % below the
-/// undamped one: the Ziegler–Bolotin effect of the two-mode test above, on the real basis. Simply supported isotropic square plate (8 × 8, 40 modes): the
+/// undamped one: the Ziegler–Bolotin effect of the two-mode test
+/// `small_modal_damping_destabilises_below_the_coalescence` (`flutter/damped.rs`), on the
+/// real basis. Simply supported isotropic square plate (8 × 8, 40 modes): the
 /// ζ → 0 limit of the damped boundary from the first-order criterion of
 /// `reference::damping::vanishing_damping_limit` (left/right eigenvectors of Ω² + βK̄a,
 /// D = diag(2ω); no companion form, no QR roots) on the same reduced system, against
@@ -830,7 +679,7 @@ fn small_modal_damping_destabilises_below_the_coalescence() {
 #[test]
 fn ss_plate_small_modal_damping_limit_is_15_percent_below_coalescence() {
     use aeroshell::eigen::EigenOptions;
-    use aeroshell::flutter::ModalBasis;
+    use aeroshell::flutter::Reduced;
     let model = square_plate(
         Laminate::single(alu(), 0.1).unwrap(),
         EdgeCondition::SimplySupported,
@@ -856,9 +705,7 @@ fn ss_plate_small_modal_damping_limit_is_15_percent_below_coalescence() {
             .unwrap()
     };
     let undamped = at(0.0).beta_cr.unwrap();
-    let red = ModalBasis::new(&model, &modes)
-        .unwrap()
-        .reduced(&Flow::default());
+    let red = Reduced::new(&model, &modes, &Flow::default()).unwrap();
     let n = red.len();
     let d = faer::Mat::from_fn(n, n, |i, j| {
         if i == j {
@@ -879,91 +726,6 @@ fn ss_plate_small_modal_damping_limit_is_15_percent_below_coalescence() {
     assert!(rel(note, limit) < 2e-3, "zeta 0.02: {note} limit {limit}");
     let drop = 1.0 - limit / undamped;
     assert!((0.14..0.16).contains(&drop), "drop {drop}");
-}
-
-/// The march's first coalescence (of any strength) against a brute-force search that
-/// knows nothing of step control or branch tracking: 4000 uniform samples of β up to
-/// 1.02 × the march's onset, each solved by faer's general eigen-solver, and the first
-/// sample with a complex eigenvalue below the trusted cut (midway between ω² of the last
-/// trusted and the first untrusted mode) bisected 40 times. The cases are ones where weak
-/// humps come first: the clamped [0] and [45] plates of the seed's Fig. 1 (modes 3–4
-/// closing again at 132; modes 6–7 at strength 1.3e-4) and a [(±40)2]s cylinder strip at
-/// n = 7 (the seed's Fig. 9). Agreement to the march's refine tolerance (measured
-/// ≤ 5e-7; asserted 1e-5), and the scan finds nothing earlier. The march before its
-/// crossing rule reported the clamped [0] plate's 287.6 on 60 modes.
-#[test]
-fn march_agrees_with_a_uniform_scan() {
-    use super::reference::numerics::eigenvalues_seq;
-    use aeroshell::eigen::EigenOptions;
-    use aeroshell::flutter::{CoalescenceSearch, ModalBasis, Stop, coalescences};
-    use aeroshell::laminate::Material;
-    use faer::Mat;
-    let unidirectional = Material::new(5.0e6, 1.0e6, 0.35e6, 0.3, 0.15e-3).unwrap();
-    let plate = |angle: f64| {
-        square_plate(
-            Laminate::from_angles(unidirectional, &[angle], 0.1).unwrap(),
-            EdgeCondition::Clamped,
-            8,
-        )
-    };
-    let strip = seed_strip(
-        Laminate::from_layup(graphite_epoxy(), "[(±θ)2]s", 0.04, &[("θ", 40.0)]).unwrap(),
-        7,
-    );
-    for (name, model, computed, count) in [
-        ("clamped [0]", plate(0.0), 60, 60),
-        ("clamped [45]", plate(45.0), 60, 60),
-        ("[(±40)2]s strip, n = 7", strip, 120, 27),
-    ] {
-        let (modes, _) = model.modes(computed, &EigenOptions::default()).unwrap();
-        let red = ModalBasis::new(&model, &modes)
-            .unwrap()
-            .reduced(&Flow::default());
-        let n = red.len().min(count);
-        let om = &red.modes.omega2[..n];
-        let ka = red.ka.submatrix(0, 0, n, n).to_owned();
-        let trusted = (2 * n).div_ceil(3);
-        let wmax = om.iter().copied().fold(0.0, f64::max);
-        let search = CoalescenceSearch {
-            beta_max: 4.0 * wmax / ka.norm_l2(),
-            refine_tolerance: 1e-6,
-            record_loci: false,
-            stop: Stop::AtG,
-            trusted,
-            g: 0.0,
-        };
-        let (found, _) = coalescences(om, ka.as_ref(), &search).unwrap();
-        let march = found[0].beta_onset;
-        let cut = 0.5 * (om[trusted - 1] + om[trusted]);
-        let complex_below_cut = |beta: f64| {
-            let a = Mat::from_fn(n, n, |i, j| {
-                beta * ka[(i, j)] + if i == j { om[i] } else { 0.0 }
-            });
-            let e = eigenvalues_seq(&a);
-            let thr = 1e-7 * e.iter().map(|z| z.norm()).fold(0.0, f64::max);
-            e.iter().any(|z| z.im.abs() > thr && z.re < cut)
-        };
-        let top = 1.02 * march;
-        let steps = 4000;
-        let first = (1..=steps)
-            .map(|k| top * k as f64 / steps as f64)
-            .find(|&b| complex_below_cut(b))
-            .expect("the scan finds the march's onset");
-        let (mut lo, mut hi) = (first - top / steps as f64, first);
-        for _ in 0..40 {
-            let m = 0.5 * (lo + hi);
-            if complex_below_cut(m) {
-                hi = m;
-            } else {
-                lo = m;
-            }
-        }
-        println!(
-            "{name}: march {march:.6} ({:?}), scan {hi:.6}",
-            found[0].modes0
-        );
-        assert!(rel(march, hi) < 1e-5, "{name}: march {march} scan {hi}");
-    }
 }
 
 /// A panel clamped at its trailing edge x = a and free elsewhere (isotropic, ν = 0, so

@@ -8,13 +8,11 @@
 
 use super::reference::Wall;
 use super::reference::required_damping::{
-    GBoundary, TwoModes, curved_required_damping, plate_required_damping,
+    GBoundary, curved_required_damping, plate_required_damping,
 };
 use super::reference::ritz_panel::PanelGeom;
 use super::support::*;
-use aeroshell::flutter::{
-    CoalescenceSearch, Flow, FlutterOptions, FlutterResult, March, Stop, required_g,
-};
+use aeroshell::flutter::{Flow, FlutterOptions, FlutterResult};
 use aeroshell::laminate::{Laminate, Material};
 use aeroshell::mesh::{Boundary, EdgeCondition};
 use aeroshell::{Geometry, Model, ModelOptions};
@@ -377,56 +375,21 @@ fn hump_is_listed_with_its_peak_g() {
 
 /// Damping on the whole operator never lowers a boundary; modal damping can
 /// (formulation.md, "Required damping"; Ziegler–Bolotin). The two-mode side of modal ζ
-/// against Routh–Hurwitz is `small_modal_damping_destabilises_below_the_coalescence`, and
-/// the SS plate's ζ → 0 limit (15 % below the onset) is
+/// against Routh–Hurwitz is `small_modal_damping_destabilises_below_the_coalescence`
+/// (`flutter/damped.rs`), the march's β_g on two modes against the closed form
+/// `beta_g_on_two_modes_is_at_or_above_the_onset` (`flutter/march.rs`), and the SS
+/// plate's ζ → 0 limit (15 % below the onset) is
 /// `ss_plate_small_modal_damping_limit_is_15_percent_below_coalescence` (tests/flutter.rs).
-/// Here:
-/// - two modes (Ω² = diag(1, 6.25), K̄a = [[0, 1], [−1, 0]], onset 2.625): the core's march
-///   β_g at g = 1e-4 … 0.03 against the closed form √(2.625² + (3.625 g)²) (the reference's
-///   `TwoModes::beta_g`) within 2e-6 (refine tolerance 1e-6; measured 8.3e-7, 4.7e-7,
-///   7.5e-8, 1.4e-7), never below the onset (the λ reported there needs g 9.4e-4 at
-///   g = 1e-4: within 1e-6 of the onset, g ∝ √(β − β*) is not resolved);
-/// - the SS isotropic plate (8 × 8, default search): with modal ζ = 1e-3 and
-///   `structural_damping_g` = 0 the headline β_cr (the damped boundary) lies below the
-///   undamped onset (λ 434.75 against 512.36: 0.849 ×; asserted below 0.9 ×), which is
-///   reported as `undamped_beta_cr`; without damping in the flow β_g at g = 1e-4, 1e-3,
-///   0.01, 0.03 is at or above the undamped onset (λ 512.3574, 512.3578, 512.4378,
-///   513.0854) and matches the reference (p = 10) within 1e-3 as in
-///   `dowell_plates_beta_g_and_onset` (measured −0.057 % to −0.058 %).
+/// Here, the SS isotropic plate (8 × 8, default search): with modal ζ = 1e-3 and
+/// `structural_damping_g` = 0 the headline β_cr (the damped boundary) lies below the
+/// undamped onset (λ 434.75 against 512.36: 0.849 ×; asserted below 0.9 ×), which is
+/// reported as `undamped_beta_cr`; without damping in the flow β_g at g = 1e-4, 1e-3,
+/// 0.01, 0.03 is at or above the undamped onset (λ 512.3574, 512.3578, 512.4378,
+/// 513.0854) and matches the reference (p = 10) within 1e-3 as in
+/// `dowell_plates_beta_g_and_onset` (measured −0.057 % to −0.058 %).
 #[test]
 fn whole_operator_g_never_lowers_the_boundary_modal_zeta_does() {
     let gs = [1e-4, 1e-3, 0.01, 0.03];
-    let two = TwoModes {
-        omega2: [1.0, 6.25],
-        kabar: [[0.0, 1.0], [-1.0, 0.0]],
-    };
-    let onset = two.onset().unwrap();
-    assert!(rel(onset, 2.625) < 1e-14);
-    let ka = faer::Mat::from_fn(2, 2, |i, j| two.kabar[i][j]);
-    for g in gs {
-        let mut march = March::new(
-            &two.omega2,
-            ka.as_ref(),
-            &CoalescenceSearch {
-                beta_max: 10.0,
-                refine_tolerance: 1e-6,
-                record_loci: false,
-                stop: Stop::AtG,
-                trusted: 2,
-                g,
-            },
-        );
-        march.run(Stop::AtG).unwrap();
-        let c = *march.crossing().expect("two modes reach g");
-        let exact = two.beta_g(g).unwrap();
-        println!(
-            "two modes, g {g}: march beta_g {:.10}, closed form {exact:.10}, g there {:.6e}",
-            c.beta,
-            required_g(c.lam)
-        );
-        assert!(c.beta >= onset && rel(c.beta, exact) < 2e-6, "{}", c.beta);
-    }
-
     let m = alu();
     let d = rigidity(&m, 0.1);
     let w = Wall::isotropic(m.e1, m.nu12, m.rho, 0.1);

@@ -393,7 +393,7 @@ fn cyclic_strip_matches_full_mesh_for_angle_ply_damped_boundary() {
 /// real at those β and its boundary is a finite coalescence (converged in mode count).
 #[test]
 fn angle_ply_pair_is_a_travelling_wave_on_the_cyclic_strip_only() {
-    use aeroshell::flutter::ModalBasis;
+    use aeroshell::flutter::Reduced;
     let sym = angle_ply_cylinder(CircumferentialModel::SymmetricStrip, None);
     let r = sym
         .flutter(&Flow::default(), &FlutterOptions::default())
@@ -411,15 +411,11 @@ fn angle_ply_pair_is_a_travelling_wave_on_the_cyclic_strip_only() {
         .unwrap()
     };
     let (strip, modes, info) = angle_ply_strip();
-    let red = ModalBasis::new(&strip, &modes)
-        .unwrap()
-        .reduced(&Flow::default());
+    let red = Reduced::new(&strip, &modes, &Flow::default()).unwrap();
     let (w2, b) = (red.omega2(), &red.ka);
     let first_order = (-(0.25 * (b[(0, 0)] - b[(1, 1)]).powi(2)) - b[(0, 1)] * b[(1, 0)]).sqrt();
     let (sym_modes, _) = sym.modes(40, &EigenOptions::default()).unwrap();
-    let sym_red = ModalBasis::new(&sym, &sym_modes)
-        .unwrap()
-        .reduced(&Flow::default());
+    let sym_red = Reduced::new(&sym, &sym_modes, &Flow::default()).unwrap();
     for beta in [1e-3 * beta_sym, 2e-3 * beta_sym] {
         let lam = eig(w2, b, beta);
         let pair = lam

@@ -281,14 +281,14 @@ impl<'m> FlutterBases<'m> {
     }
 
     /// The flutter boundary in `flow`, on the smallest basis that converges.
-    pub fn flutter(&self, flow: &Flow) -> Result<FlutterResult> {
+    pub(crate) fn flutter(&self, flow: &Flow) -> Result<FlutterResult> {
         self.flutter_extended(flow, self.opts.extend_past_boundary)
     }
 
     /// As [`FlutterBases::flutter`] with the final stop `extend_past_boundary` in place of
     /// the options' (a coalescence diagram wants the loci past the flutter onset; a
     /// sweep point only β_g).
-    pub fn flutter_extended(
+    pub(crate) fn flutter_extended(
         &self,
         flow: &Flow,
         extend_past_boundary: Option<f64>,

@@ -116,7 +116,7 @@ fn inverse_iteration(a: MatRef<'_, f64>, s: c64) -> Result<Vec<c64>> {
 /// first at which a root's required damping 2 Re s / |Im s| reaches `g` (`beta_g`; the
 /// same when `g` = 0). The undamped coalescence intervals guide the probes; bisection
 /// refines to `tol`.
-pub fn damped_boundary(
+pub(crate) fn damped_boundary(
     omega2: &[f64],
     ka: MatRef<'_, f64>,
     c0: MatRef<'_, f64>,
@@ -315,6 +315,164 @@ mod tests {
                 "beta {beta}: {im} vs {}",
                 best.1
             );
+        }
+    }
+
+    use aeroshell_reference::damping::{TwoDof, vanishing_damping_limit};
+
+    /// Relative difference.
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs()
+    }
+
+    /// Two-mode systems shaped like the SS square plate's first coalescence (ω1² = 1,
+    /// ω2² = 6.25: its (1,1) and (2,1) modes have ω2/ω1 = 5/2): piston theory's antisymmetric
+    /// coupling K = [[0, 1], [−1, 0]] of simply supported modes, and a coupling with a
+    /// diagonal (as the curvature correction or a clamped edge gives).
+    const TWO_MODE_OMEGA2: [f64; 2] = [1.0, 6.25];
+    const TWO_MODE_COUPLINGS: [[[f64; 2]; 2]; 2] =
+        [[[0.0, 1.0], [-1.0, 0.0]], [[0.3, 1.0], [-0.8, -0.4]]];
+
+    /// `damped_boundary` on a two-mode system: the production search limit
+    /// 4 max ω² / ‖K‖₂, the default refinement, no undamped intervals to guide the probes.
+    fn two_mode_damped(k: [[f64; 2]; 2], c0: [f64; 2], flow: &Flow) -> DampedBoundary {
+        let ka = Mat::from_fn(2, 2, |i, j| k[i][j]);
+        let c0 = Mat::from_fn(2, 2, |i, j| if i == j { c0[i] } else { 0.0 });
+        let beta_max = 4.0 * TWO_MODE_OMEGA2[1] / ka.norm_l2();
+        damped_boundary(
+            &TWO_MODE_OMEGA2,
+            ka.as_ref(),
+            c0.as_ref(),
+            flow,
+            &[],
+            beta_max,
+            crate::flutter::FlutterOptions::default().refine_tolerance,
+            2,
+            0.0,
+        )
+        .unwrap()
+    }
+
+    /// The Routh–Hurwitz boundary of the same system, searched over the same range.
+    fn two_mode_hurwitz(k: [[f64; 2]; 2], c: [f64; 2]) -> f64 {
+        let beta_max = 4.0 * TWO_MODE_OMEGA2[1] / Mat::from_fn(2, 2, |i, j| k[i][j]).norm_l2();
+        TwoDof {
+            omega2: TWO_MODE_OMEGA2,
+            k,
+            c,
+        }
+        .hurwitz_boundary(beta_max)
+        .expect("a Routh-Hurwitz boundary")
+    }
+
+    /// Aerodynamic damping only, C = μ c I, on two modes: `damped_boundary` (companion-form
+    /// QR roots, bisection) against the first β where the closed-form quartic
+    /// det(s² I + s C + Ω² + β K) fails Routh–Hurwitz (own scan and bisection), and the
+    /// seed's eq. 16 value, exact for C = μ c I (each eigenvalue λ of Ω² + βK gives
+    /// s² + μc s + λ = 0, neutral where Im² λ / Re λ = (μc)²), against the same. For the
+    /// antisymmetric coupling Routh–Hurwitz also matches the closed form
+    /// β = √(Δ² + (μc)² S)/k, Δ = (ω2² − ω1²)/2, S = (ω1² + ω2²)/2, to 1e-12. Tolerance 2e-6:
+    /// both searches stop within the refine tolerance 1e-6 above the crossing, and the growth
+    /// threshold (Re s > 1e-10 ω_max) adds little (measured ≤ 6e-7 in all).
+    #[test]
+    fn damped_boundary_matches_routh_hurwitz_with_aerodynamic_damping() {
+        for k in TWO_MODE_COUPLINGS {
+            for (mu, c) in [(0.01, 1.0), (0.1, 1.0), (0.5, 2.0)] {
+                let g = mu * c;
+                let flow = Flow {
+                    damping: Some(AeroDamping::Mu(mu)),
+                    ..Default::default()
+                };
+                let d = two_mode_damped(k, [c, c], &flow);
+                let rh = two_mode_hurwitz(k, [g, g]);
+                let (beta, eq16) = (d.beta.unwrap(), d.beta_eq16.unwrap());
+                println!(
+                    "K {k:?}, mu c = {g}: Routh-Hurwitz {rh:.10}, damped {beta:.10}, eq. 16 {eq16:.10}"
+                );
+                if k[0][0] == 0.0 && k[1][1] == 0.0 {
+                    let [w1, w2] = TWO_MODE_OMEGA2;
+                    let (delta, s) = (0.5 * (w2 - w1), 0.5 * (w1 + w2));
+                    let closed = (delta * delta + g * g * s).sqrt() / k[0][1].abs();
+                    assert!(rel(rh, closed) < 1e-12, "RH {rh} closed form {closed}");
+                }
+                assert!(rel(beta, rh) < 2e-6, "damped {beta} RH {rh}");
+                assert!(rel(eq16, rh) < 2e-6, "eq. 16 {eq16} RH {rh}");
+            }
+        }
+    }
+
+    /// Uniform modal structural damping, C = diag(2ζω1, 2ζω2), no aerodynamic damping:
+    /// `damped_boundary` against the Routh–Hurwitz boundary of the closed-form quartic for
+    /// ζ = 0.05 … 1e-3. Tolerance 2e-6 as for aerodynamic damping (measured ≤ 8e-7).
+    #[test]
+    fn damped_boundary_matches_routh_hurwitz_with_modal_damping() {
+        let w = TWO_MODE_OMEGA2.map(f64::sqrt);
+        for k in TWO_MODE_COUPLINGS {
+            for zeta in [0.05, 0.02, 5e-3, 1e-3] {
+                let flow = Flow {
+                    damping_ratio: zeta,
+                    ..Default::default()
+                };
+                let beta = two_mode_damped(k, [0.0, 0.0], &flow).beta.unwrap();
+                let rh = two_mode_hurwitz(k, [2.0 * zeta * w[0], 2.0 * zeta * w[1]]);
+                println!("K {k:?}, zeta {zeta}: Routh-Hurwitz {rh:.10}, damped {beta:.10}");
+                assert!(rel(beta, rh) < 2e-6, "zeta {zeta}: damped {beta} RH {rh}");
+            }
+        }
+    }
+
+    /// Ziegler–Bolotin paradox on two modes: as uniform modal damping ζ → 0 the damped
+    /// boundary tends to the closed-form limit √(c1 c2)|p2 − p1| = (c1 + c2) κ β (derived from
+    /// Routh–Hurwitz in `reference::damping::TwoDof::vanishing_damping_limit`), below the
+    /// undamped coalescence |p2 − p1| = 2κβ; for the antisymmetric coupling by the factor
+    /// 2√(ω1 ω2)/(ω1 + ω2) = 0.9035 (ω2/ω1 = 2.5). Checked: the factor (1e-12); the first-order
+    /// N-mode criterion of `reference::damping::vanishing_damping_limit` (left/right
+    /// eigenvectors, used on the plate below) gives the same limit (1e-9); the Routh–Hurwitz
+    /// boundary approaches it at the derived rate ζ² (the ratio of the distances at ζ = 1e-2
+    /// and 1e-3 within 5 % of 100); `damped_boundary` at ζ = 1e-4 is within 3e-6 of it
+    /// (refinement 1e-6, distance O(ζ²) = 2e-8, and the growth threshold; measured 1.0e-6 and
+    /// 5e-7).
+    /// Damping proportional to the identity has no such effect (`..._aerodynamic_damping`:
+    /// μ → 0 gives back the coalescence).
+    #[test]
+    fn small_modal_damping_destabilises_below_the_coalescence() {
+        let w = TWO_MODE_OMEGA2.map(f64::sqrt);
+        for k in TWO_MODE_COUPLINGS {
+            let sys = |zeta: f64| TwoDof {
+                omega2: TWO_MODE_OMEGA2,
+                k,
+                c: [2.0 * zeta * w[0], 2.0 * zeta * w[1]],
+            };
+            let coalescence = sys(1.0).coalescence().unwrap();
+            let limit = sys(1.0).vanishing_damping_limit().unwrap();
+            let ka = Mat::from_fn(2, 2, |i, j| k[i][j]);
+            let d = Mat::from_fn(2, 2, |i, j| if i == j { 2.0 * w[i] } else { 0.0 });
+            let first_order =
+                vanishing_damping_limit(&TWO_MODE_OMEGA2, &ka, &d, 2.0 * coalescence, 256).unwrap();
+            let rh: Vec<f64> = [1e-2, 1e-3].map(|z| two_mode_hurwitz(k, sys(z).c)).to_vec();
+            let damped = two_mode_damped(
+                k,
+                [0.0, 0.0],
+                &Flow {
+                    damping_ratio: 1e-4,
+                    ..Default::default()
+                },
+            )
+            .beta
+            .unwrap();
+            println!(
+                "K {k:?}: coalescence {coalescence:.8}, limit {limit:.8} ({:.5}), first order {first_order:.8}, RH(1e-2, 1e-3) {rh:?}, damped(1e-4) {damped:.8}",
+                limit / coalescence
+            );
+            assert!(limit < 0.95 * coalescence);
+            if k[0][0] == 0.0 && k[1][1] == 0.0 {
+                let factor = 2.0 * (w[0] * w[1]).sqrt() / (w[0] + w[1]);
+                assert!(rel(limit / coalescence, factor) < 1e-12);
+            }
+            assert!(rel(first_order, limit) < 1e-9, "first order {first_order}");
+            let rate = (rh[0] - limit) / (rh[1] - limit);
+            assert!(rh[1] > limit && rel(rate, 100.0) < 0.05, "rate {rate}");
+            assert!(rel(damped, limit) < 3e-6, "damped {damped} limit {limit}");
         }
     }
 }

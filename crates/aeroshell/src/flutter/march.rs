@@ -34,21 +34,21 @@ use faer::{Mat, MatMut, MatRef, c64};
 
 /// Knobs of one search.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CoalescenceSearch {
+pub(crate) struct CoalescenceSearch {
     /// Search limit.
-    pub beta_max: f64,
+    pub(crate) beta_max: f64,
     /// Relative precision of each refined boundary.
-    pub refine_tolerance: f64,
+    pub(crate) refine_tolerance: f64,
     /// Keep the eigenvalue loci.
-    pub record_loci: bool,
+    pub(crate) record_loci: bool,
     /// Where to stop before the limit.
-    pub stop: Stop,
+    pub(crate) stop: Stop,
     /// Branches at or above this index (the top of a truncated basis) are not trusted:
     /// their coalescences are truncation artefacts and are neither reported nor refined.
-    pub trusted: usize,
+    pub(crate) trusted: usize,
     /// Structural damping g ≥ 0: β_g is the first β where an interval's required damping
     /// reaches it (0: the first onset of any interval).
-    pub g: f64,
+    pub(crate) g: f64,
 }
 
 /// Step control of the march (all factors dimensionless; β in the units of the search).
@@ -154,7 +154,7 @@ impl MarchOptions {
 
 /// When a search may end before its limit.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Stop {
+pub(crate) enum Stop {
     /// At β_g, where the required damping of an open interval first reaches the search's
     /// `g` (enough for the mode-count loop; the intervals on the way are recorded).
     AtG,
@@ -181,13 +181,13 @@ impl Stop {
 
 /// Where the required damping of an interval first reaches the search's g: β_g.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GCrossing {
+pub(crate) struct GCrossing {
     /// β_g.
-    pub beta: f64,
+    pub(crate) beta: f64,
     /// The interval (index into [`March::found`]) whose pair reaches g.
-    pub interval: usize,
+    pub(crate) interval: usize,
     /// Its eigenvalue λ = ω² there (Im λ > 0).
-    pub lam: c64,
+    pub(crate) lam: c64,
 }
 
 /// Eigenvalues ω² of Ω² + β K̄a.
@@ -370,7 +370,7 @@ struct Refined {
 
 /// A coalescence march over Ω² + β K̄a, resumable with another stop rule.
 #[derive(Debug, Clone)]
-pub struct March {
+pub(crate) struct March {
     omega2: Vec<f64>,
     ka: Mat<f64>,
     search: CoalescenceSearch,
@@ -400,12 +400,13 @@ pub struct March {
 
 impl March {
     /// A march at β = 0 on the basis (Ω², K̄a) with the default [`MarchOptions`].
-    pub fn new(omega2: &[f64], ka: MatRef<'_, f64>, search: &CoalescenceSearch) -> Self {
+    #[cfg(test)]
+    pub(crate) fn new(omega2: &[f64], ka: MatRef<'_, f64>, search: &CoalescenceSearch) -> Self {
         Self::with_options(omega2, ka, search, &MarchOptions::default())
     }
 
     /// A march at β = 0 on the basis (Ω², K̄a), its steps controlled by `opts`.
-    pub fn with_options(
+    pub(crate) fn with_options(
         omega2: &[f64],
         ka: MatRef<'_, f64>,
         search: &CoalescenceSearch,
@@ -441,38 +442,39 @@ impl March {
     }
 
     /// Coalescences found so far, in order of onset.
-    pub fn found(&self) -> &[Coalescence] {
+    pub(crate) fn found(&self) -> &[Coalescence] {
         &self.found
     }
 
     /// Static divergences found so far (a real branch ω² through zero), in order of β.
-    pub fn divergences(&self) -> &[Divergence] {
+    pub(crate) fn divergences(&self) -> &[Divergence] {
         &self.diverged
     }
 
     /// β_g, once the march has passed it.
-    pub fn crossing(&self) -> Option<&GCrossing> {
+    pub(crate) fn crossing(&self) -> Option<&GCrossing> {
         self.crossing.as_ref()
     }
 
     /// The peak g (and its β) of each interval open at β_g over its part below β_g:
     /// (index into [`March::found`], peak g, β).
-    pub fn peaks_at_g(&self) -> &[(usize, f64, f64)] {
+    pub(crate) fn peaks_at_g(&self) -> &[(usize, f64, f64)] {
         &self.peaks_at_g
     }
 
     /// The β reached.
-    pub fn beta(&self) -> f64 {
+    pub(crate) fn beta(&self) -> f64 {
         self.beta
     }
 
     /// Eigenvalue solves spent so far.
-    pub fn solves(&self) -> usize {
+    #[cfg(test)]
+    pub(crate) fn solves(&self) -> usize {
         self.solves
     }
 
     /// The coalescences (the peaks of open intervals refined) and the loci.
-    pub fn finish(mut self) -> Result<(Vec<Coalescence>, Loci)> {
+    pub(crate) fn finish(mut self) -> Result<(Vec<Coalescence>, Loci)> {
         for k in self.open.clone() {
             self.refine_peak(k)?;
         }
@@ -572,17 +574,18 @@ impl March {
     /// logic is unchanged, so the onset is the unguided one to the refine tolerance
     /// (`guide_probes_the_bracket_first`); the march saves the halvings of a step over
     /// the onset, and the refinement starts next to the root.
-    pub fn guide(&mut self, beta: f64) {
+    pub(crate) fn guide(&mut self, beta: f64) {
         self.guide = (beta.is_finite() && beta > 0.0).then_some(beta);
     }
 
     /// Number of decoupled blocks of Ω² + β K̄a the solves work on.
-    pub fn blocks(&self) -> usize {
+    #[cfg(test)]
+    pub(crate) fn blocks(&self) -> usize {
         self.solver.blocks()
     }
 
     /// Marches on until `stop` (given what has been found so far) or the limit.
-    pub fn run(&mut self, stop: Stop) -> Result<()> {
+    pub(crate) fn run(&mut self, stop: Stop) -> Result<()> {
         let (s, o) = (self.search, self.opts);
         // Steps between `min_step` β (`min_step_near_zero` β_max near 0) and
         // β_max / `steps_to_limit`, each at most `max_growth` × the last.
@@ -1011,7 +1014,8 @@ impl March {
 }
 
 /// Every coalescence interval of Ω² + β K̄a for 0 < β ≤ beta_max, in order of onset.
-pub fn coalescences(
+#[cfg(test)]
+pub(crate) fn coalescences(
     omega2: &[f64],
     ka: MatRef<'_, f64>,
     s: &CoalescenceSearch,
@@ -1263,6 +1267,164 @@ mod tests {
                 d[0].beta
             );
             assert!(m.found().is_empty(), "{:?}", m.found());
+        }
+    }
+
+    /// The march's first coalescence (of any strength) against a brute-force search that
+    /// knows nothing of step control or branch tracking: 4000 uniform samples of β up to
+    /// 1.02 × the march's onset, each solved by faer's general eigen-solver, and the first
+    /// sample with a complex eigenvalue below the trusted cut (midway between ω² of the last
+    /// trusted and the first untrusted mode) bisected 40 times. The cases are ones where weak
+    /// humps come first: the clamped [0] and [45] plates of the seed's Fig. 1 (modes 3–4
+    /// closing again at 132; modes 6–7 at strength 1.3e-4) and a [(±40)2]s cylinder strip at
+    /// n = 7 (the seed's Fig. 9). Agreement to the march's refine tolerance (measured
+    /// ≤ 5e-7; asserted 1e-5), and the scan finds nothing earlier.
+    #[test]
+    fn march_agrees_with_a_uniform_scan() {
+        use crate::eigen::EigenOptions;
+        use crate::flutter::Flow;
+        use crate::flutter::modal::ModalBasis;
+        use crate::laminate::{Laminate, Material};
+        use crate::mesh::{Boundary, EdgeCondition};
+        use crate::model::{CircumferentialModel, Geometry, Model, ModelOptions};
+        use aeroshell_reference::numerics::eigenvalues_seq;
+        let unidirectional = Material::new(5.0e6, 1.0e6, 0.35e6, 0.3, 0.15e-3).unwrap();
+        let graphite_epoxy = Material::new(20.0e6, 1.4e6, 0.8e6, 0.3, 0.148e-3).unwrap();
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+        // The seed's Fig. 1 square plate (a = b = 10, h = 0.1) clamped on an 8 × 8 mesh, and
+        // its simply supported cylinder (L = 40, R = 20) as the default symmetric strip.
+        let square_plate = |lam: Laminate, edge: EdgeCondition, nx: usize| {
+            let o = ModelOptions {
+                nx: Some(nx),
+                ny: Some(nx),
+                ..Default::default()
+            };
+            let g = Geometry::Plate {
+                length: 10.0,
+                width: 10.0,
+            };
+            Model::new(g, lam, Boundary::all(edge), o).unwrap()
+        };
+        let seed_strip = |lam: Laminate, n: usize| {
+            let o = ModelOptions {
+                n: Some(n),
+                circumferential: CircumferentialModel::SymmetricStrip,
+                ..Default::default()
+            };
+            let g = Geometry::Cylinder {
+                length: 40.0,
+                radius: 20.0,
+            };
+            Model::new(g, lam, Boundary::all(EdgeCondition::SimplySupported), o).unwrap()
+        };
+        let plate = |angle: f64| {
+            square_plate(
+                Laminate::from_angles(unidirectional, &[angle], 0.1).unwrap(),
+                EdgeCondition::Clamped,
+                8,
+            )
+        };
+        let strip = seed_strip(
+            Laminate::from_layup(graphite_epoxy, "[(±θ)2]s", 0.04, &[("θ", 40.0)]).unwrap(),
+            7,
+        );
+        for (name, model, computed, count) in [
+            ("clamped [0]", plate(0.0), 60, 60),
+            ("clamped [45]", plate(45.0), 60, 60),
+            ("[(±40)2]s strip, n = 7", strip, 120, 27),
+        ] {
+            let (modes, _) = model.modes(computed, &EigenOptions::default()).unwrap();
+            let red = ModalBasis::new(&model, &modes)
+                .unwrap()
+                .reduced(&Flow::default());
+            let n = red.len().min(count);
+            let om = &red.modes.omega2[..n];
+            let ka = red.ka.submatrix(0, 0, n, n).to_owned();
+            let trusted = (2 * n).div_ceil(3);
+            let wmax = om.iter().copied().fold(0.0, f64::max);
+            let search = CoalescenceSearch {
+                beta_max: 4.0 * wmax / ka.norm_l2(),
+                refine_tolerance: 1e-6,
+                record_loci: false,
+                stop: Stop::AtG,
+                trusted,
+                g: 0.0,
+            };
+            let (found, _) = coalescences(om, ka.as_ref(), &search).unwrap();
+            let march = found[0].beta_onset;
+            let cut = 0.5 * (om[trusted - 1] + om[trusted]);
+            let complex_below_cut = |beta: f64| {
+                let a = Mat::from_fn(n, n, |i, j| {
+                    beta * ka[(i, j)] + if i == j { om[i] } else { 0.0 }
+                });
+                let e = eigenvalues_seq(&a);
+                let thr = 1e-7 * e.iter().map(|z| z.norm()).fold(0.0, f64::max);
+                e.iter().any(|z| z.im.abs() > thr && z.re < cut)
+            };
+            let top = 1.02 * march;
+            let steps = 4000;
+            let first = (1..=steps)
+                .map(|k| top * k as f64 / steps as f64)
+                .find(|&b| complex_below_cut(b))
+                .expect("the scan finds the march's onset");
+            let (mut lo, mut hi) = (first - top / steps as f64, first);
+            for _ in 0..40 {
+                let m = 0.5 * (lo + hi);
+                if complex_below_cut(m) {
+                    hi = m;
+                } else {
+                    lo = m;
+                }
+            }
+            println!(
+                "{name}: march {march:.6} ({:?}), scan {hi:.6}",
+                found[0].modes0
+            );
+            assert!(rel(march, hi) < 1e-5, "{name}: march {march} scan {hi}");
+        }
+    }
+
+    /// The march's β_g on two modes (Ω² = diag(1, 6.25), K̄a = [[0, 1], [−1, 0]], onset
+    /// 2.625) at g = 1e-4 … 0.03 against the closed form √(2.625² + (3.625 g)²) of the
+    /// reference crate (`TwoModes::beta_g`) within 2e-6 (refine tolerance 1e-6; measured
+    /// 8.3e-7, 4.7e-7, 7.5e-8, 1.4e-7), never below the onset (the λ reported there needs
+    /// g 9.4e-4 at g = 1e-4: within 1e-6 of the onset, g ∝ √(β − β*) is not resolved). The
+    /// plate side of "damping on the whole operator never lowers a boundary" is
+    /// `whole_operator_g_never_lowers_the_boundary_modal_zeta_does` (tests/required_damping.rs).
+    #[test]
+    fn beta_g_on_two_modes_is_at_or_above_the_onset() {
+        use aeroshell_reference::required_damping::TwoModes;
+        let gs = [1e-4, 1e-3, 0.01, 0.03];
+        let two = TwoModes {
+            omega2: [1.0, 6.25],
+            kabar: [[0.0, 1.0], [-1.0, 0.0]],
+        };
+        let onset = two.onset().unwrap();
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+        assert!(rel(onset, 2.625) < 1e-14);
+        let ka = Mat::from_fn(2, 2, |i, j| two.kabar[i][j]);
+        for g in gs {
+            let mut march = March::new(
+                &two.omega2,
+                ka.as_ref(),
+                &CoalescenceSearch {
+                    beta_max: 10.0,
+                    refine_tolerance: 1e-6,
+                    record_loci: false,
+                    stop: Stop::AtG,
+                    trusted: 2,
+                    g,
+                },
+            );
+            march.run(Stop::AtG).unwrap();
+            let c = *march.crossing().expect("two modes reach g");
+            let exact = two.beta_g(g).unwrap();
+            println!(
+                "two modes, g {g}: march beta_g {:.10}, closed form {exact:.10}, g there {:.6e}",
+                c.beta,
+                required_g(c.lam)
+            );
+            assert!(c.beta >= onset && rel(c.beta, exact) < 2e-6, "{}", c.beta);
         }
     }
 }

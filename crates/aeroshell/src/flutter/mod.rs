@@ -20,14 +20,12 @@ mod shells;
 mod tracking;
 
 pub use bases::FlutterBases;
-pub use damped::damped_boundary;
 pub use flow::{AeroDamping, Flow};
-pub use march::{CoalescenceSearch, GCrossing, March, MarchOptions, Stop, coalescences};
-pub use modal::{KeptModes, ModalBasis, Reduced};
+pub use march::MarchOptions;
+pub use modal::{KeptModes, Reduced};
 pub use options::{
     BasisOptions, DEFAULT_STRUCTURAL_DAMPING_G, FlutterOptions, check_structural_damping_g,
 };
-pub use required_damping::required_g;
 pub use result::{
     Coalescence, DampedBoundary, Divergence, FlutterInfo, FlutterMode, FlutterResult, Loci,
     ModeCountStep,

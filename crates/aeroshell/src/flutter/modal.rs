@@ -42,9 +42,9 @@ pub struct KeptModes {
 /// on first use (a flow along α1 without curvature correction or damping needs K̄1
 /// only) and then shared by every flow and clone.
 #[derive(Debug, Clone)]
-pub struct ModalBasis {
+pub(crate) struct ModalBasis {
     /// The kept modes.
-    pub modes: Arc<KeptModes>,
+    pub(crate) modes: Arc<KeptModes>,
     projections: Arc<Projections>,
 }
 
@@ -177,7 +177,7 @@ impl ModalBasis {
     /// ones. A zero-frequency mode carrying no w (axial translation of a shell with
     /// free u) is dropped; one carrying w means the structure is unconstrained; on a
     /// strip, modes of other circumferential harmonics are left out.
-    pub fn new(model: &Model, modes: &Modes) -> Result<Self> {
+    pub(crate) fn new(model: &Model, modes: &Modes) -> Result<Self> {
         let wmax = modes
             .omega2
             .iter()
@@ -264,7 +264,7 @@ impl ModalBasis {
     /// The reduced system for `flow`: K̄a = cos ψ K̄1 + sin ψ K̄2 + c K̄c with the
     /// coefficients of [`flow_stiffness`]. A term whose coefficient is zero (sin ψ at
     /// ψ = 0, c without the curvature correction) is left out, unprojected.
-    pub fn reduced(&self, flow: &Flow) -> Reduced {
+    pub(crate) fn reduced(&self, flow: &Flow) -> Reduced {
         let [c1, c2, cc] = flow_coefficients(flow.flow_angle_deg, flow.curvature_mach);
         let terms: Vec<(f64, &Mat<f64>)> = [
             (c1, AeroOperator::K1),
@@ -291,33 +291,29 @@ impl ModalBasis {
     }
 
     /// Φᵀ K1 Φ, flow along α1 (computed on first use, as are the others).
-    pub fn k1(&self) -> &Mat<f64> {
+    #[cfg(test)]
+    pub(crate) fn k1(&self) -> &Mat<f64> {
         self.projections.get(AeroOperator::K1)
     }
     /// Φᵀ K2 Φ, flow along α2.
-    pub fn k2(&self) -> &Mat<f64> {
+    #[cfg(test)]
+    pub(crate) fn k2(&self) -> &Mat<f64> {
         self.projections.get(AeroOperator::K2)
     }
     /// Φᵀ Kc Φ, the curvature correction.
-    pub fn kc(&self) -> &Mat<f64> {
+    #[cfg(test)]
+    pub(crate) fn kc(&self) -> &Mat<f64> {
         self.projections.get(AeroOperator::Kc)
-    }
-    /// Φᵀ C0 Φ per unit μ.
-    pub fn c0(&self) -> &Mat<f64> {
-        self.projections.get(AeroOperator::C0)
     }
 
     /// ω² of the kept modes.
-    pub fn omega2(&self) -> &[f64] {
+    #[cfg(test)]
+    pub(crate) fn omega2(&self) -> &[f64] {
         &self.modes.omega2
     }
     /// Number of kept modes.
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.modes.omega2.len()
-    }
-    /// True when no mode is kept.
-    pub fn is_empty(&self) -> bool {
-        self.modes.omega2.is_empty()
     }
 }
 

@@ -7,7 +7,7 @@ use faer::c64;
 /// applied to the whole operator, (1 + i g)(Ω² + β K̄a); with λ = (ω + iσ)² it is
 /// 2s / (1 − s²), s = σ/ω. 0 on the real axis; infinite for a complex λ with Re λ ≤ 0
 /// (no damping makes it harmonic).
-pub fn required_g(lam: c64) -> f64 {
+pub(crate) fn required_g(lam: c64) -> f64 {
     if lam.im == 0.0 {
         0.0
     } else if lam.re > 0.0 {
