@@ -86,7 +86,7 @@ impl Error {
 }
 
 /// Checks that `value` is finite and strictly positive.
-pub fn positive(key: &str, value: f64) -> Result<f64> {
+pub(crate) fn positive(key: &str, value: f64) -> Result<f64> {
     if !value.is_finite() {
         return Err(Error::invalid(key, value, "finite"));
     }

@@ -44,8 +44,11 @@ struct Parallel {
     norms: Vec<(f64, f64)>,
 }
 
-/// The quadrature of [`crate::Model::harmonic_content`], tabulated for a mesh and a set
-/// of k ([`crate::Model::harmonic_table`]).
+/// The share of a field's norm carried by harmonic k, ∫ dα1 Σ_f ⟨f, g_k⟩²_θ / ⟨g_k, g_k⟩_θ
+/// over ∫ dα1 Σ_f ⟨f, f⟩_θ (the θ products taken along each parallel), tabulated for a
+/// mesh and a set of k ([`crate::Model::harmonic_table`]). On a symmetric strip u and w
+/// are even in θ and v is odd, so g_k = cos kθ for u, w and sin kθ for v (the two are not
+/// orthogonal over a half wave); on a periodic strip both are used for every field.
 #[derive(Debug, Clone)]
 pub struct HarmonicTable {
     ks: Vec<usize>,
@@ -58,7 +61,7 @@ pub struct HarmonicTable {
 impl HarmonicTable {
     /// Tabulates the parallels of `mesh` on `surface`, its DOFs numbered by `dofs`, for
     /// the harmonics `ks`.
-    pub fn new(surface: &dyn Surface, mesh: &Mesh, dofs: &DofMap, ks: &[usize]) -> Self {
+    pub(crate) fn new(surface: &dyn Surface, mesh: &Mesh, dofs: &DofMap, ks: &[usize]) -> Self {
         let rule = gauss_legendre(4);
         let (nx, ny) = (mesh.nx(), mesh.ny());
         let mut parallels = Vec::with_capacity(nx * rule.len());
@@ -115,13 +118,7 @@ impl HarmonicTable {
         }
     }
 
-    /// The harmonics tabulated.
-    pub fn ks(&self) -> &[usize] {
-        &self.ks
-    }
-
-    /// Share of the field `q`'s norm carried by each tabulated harmonic (see
-    /// [`crate::Model::harmonic_content`]).
+    /// Share of the field `q`'s norm carried by each tabulated harmonic.
     pub fn content(&self, q: &[f64]) -> Vec<f64> {
         let col = MatRef::from_column_major_slice(q, q.len(), 1);
         self.content_many(col).pop().unwrap_or_default()
@@ -136,7 +133,7 @@ impl HarmonicTable {
     /// few columns per pass over the table; each column's operations and their order
     /// do not depend on the others, so the result is the same bit for bit whatever
     /// the grouping.
-    pub fn content_many(&self, q: MatRef<'_, f64>) -> Vec<Vec<f64>> {
+    pub(crate) fn content_many(&self, q: MatRef<'_, f64>) -> Vec<Vec<f64>> {
         let n = self.dofs;
         let mut out = Vec::with_capacity(q.ncols());
         // A zero row for the constrained terms.
@@ -164,7 +161,8 @@ impl HarmonicTable {
 
     /// [`HarmonicTable::dominant`] of each column of `q` (see
     /// [`HarmonicTable::content_many`]).
-    pub fn dominant_many(&self, q: MatRef<'_, f64>) -> Vec<usize> {
+    #[cfg(test)]
+    pub(crate) fn dominant_many(&self, q: MatRef<'_, f64>) -> Vec<usize> {
         self.content_many(q)
             .iter()
             .map(|c| self.largest(c))
@@ -176,7 +174,11 @@ impl HarmonicTable {
     /// for its wall a natural mode of an axisymmetric shell is one harmonic, so the share
     /// of n of an n-wave mode below 1 is the θ-discretisation's aliasing (see
     /// [`crate::flutter::FlutterInfo::circumferential_purity`]).
-    pub fn dominant_and_share_many(&self, q: MatRef<'_, f64>, k: usize) -> Vec<(usize, f64)> {
+    pub(crate) fn dominant_and_share_many(
+        &self,
+        q: MatRef<'_, f64>,
+        k: usize,
+    ) -> Vec<(usize, f64)> {
         let at = self.ks.iter().position(|&x| x == k);
         self.content_many(q)
             .iter()

@@ -53,7 +53,7 @@ pub mod mesh;
 pub mod model;
 pub mod prestress;
 pub mod study;
-pub mod supports;
+pub(crate) mod supports;
 pub mod surface;
 pub use error::{Error, Result};
 pub use model::{CircumferentialModel, Geometry, Model, ModelOptions};

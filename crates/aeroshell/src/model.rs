@@ -602,7 +602,7 @@ impl Model {
     }
 
     /// Gauss points per direction of the element rule.
-    pub fn quadrature_order(&self) -> usize {
+    pub(crate) fn quadrature_order(&self) -> usize {
         self.order
     }
 
@@ -729,7 +729,7 @@ impl Model {
 
     /// Whether this model carries flow at `flow_angle_deg` to the generator: a symmetric
     /// strip and a one-family ring only along it ([`CircumferentialModel::takes_flow_angle`]).
-    pub fn takes_flow_angle(&self, flow_angle_deg: f64) -> bool {
+    pub(crate) fn takes_flow_angle(&self, flow_angle_deg: f64) -> bool {
         let one_family =
             self.standing || self.options.circumferential == CircumferentialModel::SymmetricStrip;
         !self.geometry.is_revolution() || !one_family || along_generator(flow_angle_deg)
@@ -787,15 +787,6 @@ impl Model {
         HarmonicTable::new(self.surface(), self.mesh(), self.dof_map(), ks)
     }
 
-    /// Share of the field's norm carried by harmonic k, for each k in `ks`:
-    /// ∫ dα1 Σ_f ⟨f, g_k⟩²_θ / ⟨g_k, g_k⟩_θ over ∫ dα1 Σ_f ⟨f, f⟩_θ, the θ products taken
-    /// along each parallel. On a symmetric strip u and w are even in θ and v is odd, so
-    /// g_k = cos kθ for u, w and sin kθ for v (the two are not orthogonal over a half
-    /// wave); on a periodic strip both are used for every field.
-    pub fn harmonic_content(&self, q: &[f64], ks: &[usize]) -> Vec<f64> {
-        self.harmonic_table(ks).content(q)
-    }
-
     /// The multiples of n that this model's strip carries: the odd ones n, 3n, 5n, … on a
     /// quarter-wave strip (its antisymmetry at θ = π/2n removes 0, 2n, 4n, …, and over a
     /// quarter wave cos kθ of different odd k/n are orthogonal while cos nθ and cos 2nθ
@@ -804,7 +795,7 @@ impl Model {
     /// carries about a wave), so that a mode of a higher harmonic is never weighed against
     /// lower ones only and taken for n (weighed against 0…6n alone, a cyclic strip with
     /// ny = 64 takes harmonics 7n–9n of a cone for n-wave modes, its β_cr 67 % low).
-    pub fn strip_candidates(&self, n: usize) -> Vec<usize> {
+    pub(crate) fn strip_candidates(&self, n: usize) -> Vec<usize> {
         let top = (2 * self.mesh().ny()).max(6);
         if self.is_quarter_strip() {
             (0..=top.max(6)).map(|j| (2 * j + 1) * n).collect()

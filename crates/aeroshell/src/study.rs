@@ -73,7 +73,7 @@ pub struct StudyPoint {
 
 impl StudyPoint {
     /// The study's view of `r`.
-    pub fn of(r: &FlutterResult) -> Self {
+    pub(crate) fn of(r: &FlutterResult) -> Self {
         Self {
             beta_g: r.beta_g,
             beta_cr: r.beta_cr,
@@ -272,7 +272,7 @@ fn step(mesh: (usize, usize), p: Option<&StudyPoint>) -> MeshStep {
 impl Model {
     /// The mesh (nx, ny) this model was asked for: the given one, else the default
     /// ([`ModelOptions::default_mesh`]); a quarter-wave strip's mesh has half its ny.
-    pub fn requested_mesh(&self) -> (usize, usize) {
+    pub(crate) fn requested_mesh(&self) -> (usize, usize) {
         let o = self.options();
         let (dx, dy) = ModelOptions::default_mesh(
             self.geometry(),

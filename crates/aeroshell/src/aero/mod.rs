@@ -4,7 +4,8 @@ mod piston;
 mod w_block;
 
 pub(crate) use piston::aero_blocks as piston_blocks;
-pub use piston::{
-    AeroOperators, aero_element, element_from_w_blocks, flow_coefficients, flow_stiffness,
-};
+#[cfg(test)]
+pub(crate) use piston::aero_element;
+pub use piston::flow_stiffness;
+pub(crate) use piston::{AeroOperators, element_from_w_blocks, flow_coefficients};
 pub(crate) use w_block::{AeroOperator, AeroWBlock};

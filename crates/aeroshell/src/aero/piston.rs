@@ -25,13 +25,14 @@ pub struct AeroOperators {
 }
 
 /// Element versions of (K1, K2, Kc, C0), each 48 × 48 column-major with entries on w DOFs only.
-pub fn aero_element(surface: &dyn Surface, rect: &Rect, order: usize) -> [Vec<f64>; 4] {
+#[cfg(test)]
+pub(crate) fn aero_element(surface: &dyn Surface, rect: &Rect, order: usize) -> [Vec<f64>; 4] {
     element_from_w_blocks(aero_blocks(surface, rect, order))
 }
 
 /// The 48 × 48 column-major element operators of four w–w blocks (entry (i, j) of a
 /// block couples the element's w terms i = 4 node + k and j).
-pub fn element_from_w_blocks(blocks: [SMatrix<f64, 16, 16>; 4]) -> [Vec<f64>; 4] {
+pub(crate) fn element_from_w_blocks(blocks: [SMatrix<f64, 16, 16>; 4]) -> [Vec<f64>; 4] {
     blocks.map(|b| {
         let mut out = vec![0.0; 48 * 48];
         for i in 0..16 {
@@ -88,7 +89,7 @@ pub fn flow_stiffness(
 
 /// The coefficients (cos ψ, sin ψ, c) of K1, K2 and Kc in Ka per unit β, with
 /// c = −1 / (2 √(M∞² − 1)) when the curvature correction is on and 0 otherwise.
-pub fn flow_coefficients(flow_angle_deg: f64, curvature: Option<f64>) -> [f64; 3] {
+pub(crate) fn flow_coefficients(flow_angle_deg: f64, curvature: Option<f64>) -> [f64; 3] {
     let (s, c) = flow_angle_deg.to_radians().sin_cos();
     let cc = curvature.map_or(0.0, |mach| -1.0 / (2.0 * (mach * mach - 1.0).sqrt()));
     [c, s, cc]

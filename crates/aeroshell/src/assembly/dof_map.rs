@@ -20,7 +20,7 @@ impl DofMap {
 
     /// As [`DofMap::new`], also holding the node-local slots `every_node` at every node
     /// (a one-family ring's other family, [`crate::element::STANDING_HELD`]).
-    pub fn holding(mesh: &Mesh, bc: &Boundary, every_node: &[usize]) -> Self {
+    pub(crate) fn holding(mesh: &Mesh, bc: &Boundary, every_node: &[usize]) -> Self {
         let nn = mesh.node_count();
         let mut fixed = vec![false; nn * NODE_DOFS];
         for p in 0..nn {
@@ -69,7 +69,7 @@ impl DofMap {
 
     /// This numbering with the node-local slots `points` (node, slot) held as well (the
     /// point supports of movable edges), the others renumbered in the same order.
-    pub fn holding_points(&self, points: &[(usize, usize)]) -> Self {
+    pub(crate) fn holding_points(&self, points: &[(usize, usize)]) -> Self {
         let mut fixed: Vec<bool> = self.map.iter().map(Option::is_none).collect();
         for &(node, slot) in points {
             fixed[node * NODE_DOFS + slot] = true;
@@ -86,7 +86,7 @@ impl DofMap {
         self.free == 0
     }
     /// Global equation of a node-local DOF.
-    pub fn global(&self, node: usize, local: usize) -> Option<usize> {
+    pub(crate) fn global(&self, node: usize, local: usize) -> Option<usize> {
         self.map[node * NODE_DOFS + local]
     }
     /// All (node, local) slots, with their equation or none.
@@ -94,7 +94,7 @@ impl DofMap {
         &self.map
     }
     /// Equations of an element's 48 DOFs.
-    pub fn element(&self, nodes: &[usize; 4]) -> [Option<usize>; ELEMENT_DOFS] {
+    pub(crate) fn element(&self, nodes: &[usize; 4]) -> [Option<usize>; ELEMENT_DOFS] {
         std::array::from_fn(|a| self.global(nodes[a / NODE_DOFS], a % NODE_DOFS))
     }
 }

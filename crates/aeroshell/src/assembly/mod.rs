@@ -9,5 +9,5 @@ mod rows;
 pub use dof_map::DofMap;
 pub use pattern::Pattern;
 pub use product::{spmm, spmm_into, spmm_t_into, spmm_t_pair_into};
-pub use restrict::restricted;
+pub(crate) use restrict::restricted;
 pub(crate) use rows::RowShared;

@@ -80,17 +80,9 @@ impl Pattern {
         Self { symbolic, slots }
     }
 
-    /// Equations.
-    pub fn dim(&self) -> usize {
-        self.symbolic.nrows()
-    }
     /// Stored entries.
     pub fn nnz(&self) -> usize {
         self.symbolic.row_idx().len()
-    }
-    /// The symbolic structure.
-    pub fn symbolic(&self) -> &SymbolicSparseColMat<usize> {
-        &self.symbolic
     }
 
     /// Adds a column-major 48 × 48 element matrix of element `e` into `values`.
@@ -105,7 +97,7 @@ impl Pattern {
 
     /// Assembles Σe ke(e) in element order (deterministic for any thread count): the
     /// element matrices are computed in parallel chunks and scattered serially.
-    pub fn assemble<F>(&self, element_count: usize, ke: F) -> SparseColMat<usize, f64>
+    pub(crate) fn assemble<F>(&self, element_count: usize, ke: F) -> SparseColMat<usize, f64>
     where
         F: Fn(usize) -> Vec<f64> + Sync,
     {

@@ -5,7 +5,7 @@ use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 
 /// The rows and columns of `a` whose equations `keep` marks, renumbered in order (rows
 /// stay sorted within each column).
-pub fn restricted(a: &SparseColMat<usize, f64>, keep: &[bool]) -> SparseColMat<usize, f64> {
+pub(crate) fn restricted(a: &SparseColMat<usize, f64>, keep: &[bool]) -> SparseColMat<usize, f64> {
     let mut new = vec![usize::MAX; keep.len()];
     let mut count = 0;
     for (i, &k) in keep.iter().enumerate() {

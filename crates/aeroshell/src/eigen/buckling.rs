@@ -38,7 +38,7 @@ use faer::{Mat, Par};
 
 /// The lowest buckling factors and their modes.
 #[derive(Debug, Clone)]
-pub struct BucklingModes {
+pub(crate) struct BucklingModes {
     /// μ ascending (positive only: the loads as given, scaled by μ, buckle the structure).
     pub factors: Vec<f64>,
     /// Buckling modes, one per column, K-normalised (φᵀ K φ = 1).
@@ -58,7 +58,7 @@ const KRYLOV_TOL: f64 = 1e-10;
 /// The lowest `count` positive buckling factors μ of (K + μ K_G) φ = 0, K symmetric
 /// positive definite and K_G symmetric on K's pattern. Fewer are returned when fewer
 /// are positive; an error names the prestress when none is (no compression anywhere).
-pub fn buckling_modes(
+pub(crate) fn buckling_modes(
     k: &SparseColMat<usize, f64>,
     kg: &SparseColMat<usize, f64>,
     count: usize,

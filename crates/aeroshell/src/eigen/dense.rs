@@ -23,38 +23,12 @@ use faer::linalg::triangular_solve::{
 };
 use faer::{Accum, Conj, Mat, MatMut, MatRef, Par};
 
-/// The lowest `count` pairs of dense symmetric K, M with K − σM positive definite.
-/// The caller scales K and M (Jacobi) first. With zero modes present σ may be moved
-/// to −ω²_low / 10 (see `dense_modes_with`).
-pub fn dense_modes(
-    k: &Mat<f64>,
-    m: &Mat<f64>,
-    count: usize,
-    shift: f64,
-    par: Par,
-) -> Result<Modes> {
-    let times = |a: &Mat<f64>, x: &Mat<f64>| {
-        let mut y = Mat::<f64>::zeros(a.nrows(), x.ncols());
-        matmul(y.as_mut(), Accum::Replace, a, x, 1.0, par);
-        y
-    };
-    dense_modes_with(
-        k.as_ref(),
-        m.as_ref(),
-        count,
-        shift,
-        par,
-        |x| times(k, x),
-        |x| times(m, x),
-    )
-    .map(|(modes, _)| modes)
-}
-
 /// Residual ‖Kφ − ω²Mφ‖ / ‖Kφ‖ (Jacobi-scaled K, M) above which the pairs are
 /// refined (see [`dense_modes_with`]).
 const REFINE_ABOVE: f64 = 1e-10;
 
-/// [`dense_modes`] with the products by K and M supplied (sparse in [`super::modes`]);
+/// The lowest `count` pairs of symmetric K, M (Jacobi-scaled by the caller) with K − σM
+/// positive definite, the products by K and M supplied (sparse in [`super::modes`]);
 /// returns the modes and the σ finally used.
 ///
 /// The `count` pairs straight from the tridiagonal route have residuals ≈ 1e-12 on

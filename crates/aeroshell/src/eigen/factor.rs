@@ -56,7 +56,12 @@ impl ShiftInvert {
     }
 
     /// Refactors K − σM for a new σ, reusing the symbolic analysis.
-    pub fn refactor(&mut self, k: &SparseColMat<usize, f64>, shift: f64, par: Par) -> Result<()> {
+    pub(crate) fn refactor(
+        &mut self,
+        k: &SparseColMat<usize, f64>,
+        shift: f64,
+        par: Par,
+    ) -> Result<()> {
         let mut a = k.clone();
         for (x, b) in a.val_mut().iter_mut().zip(self.m.val()) {
             *x -= shift * b;
@@ -88,7 +93,7 @@ impl ShiftInvert {
     }
 
     /// The shift σ.
-    pub fn shift(&self) -> f64 {
+    pub(crate) fn shift(&self) -> f64 {
         self.shift
     }
 

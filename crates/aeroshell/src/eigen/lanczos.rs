@@ -33,21 +33,21 @@ pub(crate) struct Operator<'a> {
 
 impl Operator<'_> {
     /// P (K − σM)⁻¹ (M X), given M X.
-    pub fn solve(&self, mx: MatRef<'_, f64>) -> Mat<f64> {
+    pub(crate) fn solve(&self, mx: MatRef<'_, f64>) -> Mat<f64> {
         let mut y = mx.to_owned();
         solve_block(self.si, y.as_mut(), self.par);
         self.deflate(y.as_mut());
         y
     }
     /// X ← P X = X − Z (Zᵀ M X).
-    pub fn deflate(&self, mut x: MatMut<'_, f64>) {
+    pub(crate) fn deflate(&self, mut x: MatMut<'_, f64>) {
         if self.z.ncols() > 0 {
             let c = gram(self.mz, x.as_ref(), self.par);
             add_prod(x.as_mut(), self.z, c.as_ref(), -1.0, self.par);
         }
     }
     /// M X.
-    pub fn m_times(&self, x: MatRef<'_, f64>) -> Mat<f64> {
+    pub(crate) fn m_times(&self, x: MatRef<'_, f64>) -> Mat<f64> {
         sym_times(self.m, x, self.par)
     }
 }

@@ -16,10 +16,9 @@ mod ritz;
 mod shift_invert;
 mod tridiagonal;
 
-pub use buckling::{BucklingModes, buckling_modes};
-pub use dense::dense_modes;
+pub(crate) use buckling::buckling_modes;
 pub use factor::ShiftInvert;
-pub use shift_invert::sparse_modes;
+pub(crate) use shift_invert::sparse_modes;
 
 use crate::error::{Error, Result};
 use faer::sparse::SparseColMat;
@@ -243,7 +242,7 @@ pub fn modes(
 /// `strip/fresh240`. The result passes the same residual check;
 /// when it misses (or fails) the fresh [`modes`] solve, with its retries, runs
 /// instead. Other paths (dense, or a prior not smaller than `count`) are [`modes`].
-pub fn modes_extending(
+pub(crate) fn modes_extending(
     k: &SparseColMat<usize, f64>,
     m: &SparseColMat<usize, f64>,
     count: usize,
@@ -316,7 +315,7 @@ const DENSE_COUNT_DIVISOR: usize = 3500;
 /// 976 DOFs).
 const DENSE_AUTO_MAX: usize = 1200;
 
-/// [`dense_modes`] of sparse K, M at the default σ (products with the sparse
+/// [`dense::dense_modes_with`] of sparse K, M at the default σ (products with the sparse
 /// matrices); returns the modes and the σ finally used.
 fn dense_sparse(
     k: &SparseColMat<usize, f64>,

@@ -102,7 +102,7 @@ pub fn eigenvalues_into(
 }
 
 /// Eigenvalues of `a` in a fresh workspace (see [`eigenvalues_into`]).
-pub fn nonsymmetric_eigenvalues(a: MatRef<'_, f64>) -> Result<Vec<c64>> {
+pub(crate) fn nonsymmetric_eigenvalues(a: MatRef<'_, f64>) -> Result<Vec<c64>> {
     let mut out = Vec::with_capacity(a.nrows());
     eigenvalues_into(a, &mut NonsymmetricWork::new(), &mut out)?;
     Ok(out)

@@ -112,7 +112,7 @@ fn zero_modes(
 /// S² x = θ S x + S r: the residual loses its stiff components), and Rayleigh–Ritz
 /// on span(Z, Y) with (K, M) gives the final pairs. Returns the modes, the number of
 /// pairs that met the Krylov tolerance, and σ.
-pub fn sparse_modes(
+pub(crate) fn sparse_modes(
     k: &SparseColMat<usize, f64>,
     m: &SparseColMat<usize, f64>,
     count: usize,

@@ -38,7 +38,7 @@ fn add_point<const D: usize>(
 /// `order`-point Gauss rule in each direction; `resultants(p)` gives (N11, N22, N12) at
 /// Gauss point p = i1 · order + i2 (i1 along α1, i2 along α2, the loop order of
 /// [`super::element_matrices`]).
-pub fn geometric_matrix(
+pub(crate) fn geometric_matrix(
     surface: &dyn Surface,
     rect: &Rect,
     order: usize,
@@ -79,7 +79,7 @@ pub fn geometric_matrix(
 /// of each product of two fields a(s) cos nθ + b(s) sin nθ (frequencies 0 and 2n only)
 /// is exact by the two-point rule π [g(0) + g(π/2n)], as for K and M
 /// ([`super::ring_matrices`]); in the 48-slot layout, the last two nodes' entries zero.
-pub fn ring_geometric_matrix(
+pub(crate) fn ring_geometric_matrix(
     surface: &dyn Surface,
     rect: &Rect,
     n: usize,

@@ -6,7 +6,7 @@
 /// A shape function's value and derivatives in the surface parameters.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 #[allow(missing_docs)]
-pub struct Jet {
+pub(crate) struct Jet {
     pub f: f64,
     pub d1: f64,
     pub d2: f64,
@@ -16,7 +16,7 @@ pub struct Jet {
 }
 
 /// The 16 shape-function jets of one field, indexed `node * 4 + k`.
-pub type ShapeJets = [Jet; 16];
+pub(crate) type ShapeJets = [Jet; 16];
 
 /// 1-D Hermite functions of node side `s` (0: ξ = −1, 1: ξ = +1), component `k`
 /// (0 value, 1 slope): (N, dN/dα, d²N/dα²) for element length `h`.
@@ -39,7 +39,7 @@ pub(crate) fn hermite_1d(s: usize, k: usize, xi: f64, h: f64) -> [f64; 3] {
 
 /// Jets of the 16 bicubic functions at (ξ, η) of an element of size h1 × h2.
 /// Component k of a node: 0 → f, 1 → ∂1f, 2 → ∂2f, 3 → ∂12f.
-pub fn shape_jets(xi: f64, eta: f64, h1: f64, h2: f64) -> ShapeJets {
+pub(crate) fn shape_jets(xi: f64, eta: f64, h1: f64, h2: f64) -> ShapeJets {
     let mut out = [Jet::default(); 16];
     for node in 0..4 {
         let (sa, sb) = (node % 2, node / 2);

@@ -31,7 +31,7 @@ pub(crate) fn strains(m: &Metric, u: &Jet, v: &Jet, w: &Jet) -> [f64; 6] {
 }
 
 /// The 6 × 48 strain–displacement matrix B at one point: strains = B q.
-pub fn strain_matrix(jets: &ShapeJets, m: &Metric) -> SMatrix<f64, 6, ELEMENT_DOFS> {
+pub(crate) fn strain_matrix(jets: &ShapeJets, m: &Metric) -> SMatrix<f64, 6, ELEMENT_DOFS> {
     let z = Jet::default();
     let mut b = SMatrix::<f64, 6, ELEMENT_DOFS>::zeros();
     for node in 0..4 {

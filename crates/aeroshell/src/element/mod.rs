@@ -11,13 +11,13 @@ mod quadrature;
 mod ring;
 mod shell;
 
-pub use geometric::{geometric_matrix, ring_geometric_matrix};
+pub(crate) use geometric::{geometric_matrix, ring_geometric_matrix};
 pub(crate) use hermite::hermite_1d;
-pub use hermite::{Jet, ShapeJets, shape_jets};
-pub use kinematics::strain_matrix;
+pub(crate) use hermite::{Jet, ShapeJets, shape_jets};
+pub(crate) use kinematics::strain_matrix;
 pub(crate) use kinematics::strains;
-pub use quadrature::gauss_legendre;
-pub use ring::{RING_DOFS, STANDING_HELD, ring_aero_blocks, ring_matrices};
+pub(crate) use quadrature::gauss_legendre;
+pub(crate) use ring::{STANDING_HELD, ring_aero_blocks, ring_matrices};
 pub use shell::{ElementMatrices, Rect, element_matrices};
 
 /// DOFs per node.
@@ -25,7 +25,7 @@ pub const NODE_DOFS: usize = 12;
 /// DOFs per element.
 pub const ELEMENT_DOFS: usize = 48;
 /// Offset of the u, v, w fields inside a node's 12 DOFs.
-pub const FIELD_U: usize = 0;
+pub(crate) const FIELD_U: usize = 0;
 /// Offset of v.
 pub const FIELD_V: usize = 4;
 /// Offset of w.

@@ -33,11 +33,11 @@ use nalgebra::{Matrix6, SMatrix};
 use std::f64::consts::PI;
 
 /// DOFs of a ring element's two nodes (the first two nodes of the 48-slot element).
-pub const RING_DOFS: usize = 24;
+pub(crate) const RING_DOFS: usize = 24;
 
 /// Node-local slots held at every node of a one-family (standing-wave) ring: the sin
 /// parts of u and w and the cos part of v, leaving u, w ∝ cos nθ and v ∝ sin nθ.
-pub const STANDING_HELD: [usize; 6] = [
+pub(crate) const STANDING_HELD: [usize; 6] = [
     FIELD_U + 2,
     FIELD_U + 3,
     FIELD_V,
@@ -99,7 +99,7 @@ pub(super) fn ring_dof(i: usize, field: usize) -> usize {
 /// circumferential waves (n ≥ 1), laminate stiffness `c`, mass per area `i0`, an
 /// `order`-point Gauss rule in s; in the 48-slot layout of the surface element, the
 /// last two nodes' rows and columns zero.
-pub fn ring_matrices(
+pub(crate) fn ring_matrices(
     surface: &dyn Surface,
     rect: &Rect,
     n: usize,
@@ -145,7 +145,7 @@ pub fn ring_matrices(
 /// the last two nodes' terms zero): K1 = ∫ N (∂1N/A1)ᵀ dA, K2 = ∫ N (∂2N/A2)ᵀ dA (the
 /// circumferential slope, ∂2 cos nθ = −n sin nθ, coupling the cos and sin parts),
 /// Kc = ∫ N Nᵀ/R2 dA, C0 = ∫ N Nᵀ dA.
-pub fn ring_aero_blocks(
+pub(crate) fn ring_aero_blocks(
     surface: &dyn Surface,
     rect: &Rect,
     n: usize,

@@ -19,11 +19,11 @@ pub struct Rect {
 
 impl Rect {
     /// Sizes (h1, h2).
-    pub fn size(&self) -> (f64, f64) {
+    pub(crate) fn size(&self) -> (f64, f64) {
         (self.a1_1 - self.a1_0, self.a2_1 - self.a2_0)
     }
     /// Parameters of the point (ξ, η) ∈ [−1, 1]².
-    pub fn point(&self, xi: f64, eta: f64) -> (f64, f64) {
+    pub(crate) fn point(&self, xi: f64, eta: f64) -> (f64, f64) {
         let (h1, h2) = self.size();
         (
             self.a1_0 + 0.5 * (xi + 1.0) * h1,

@@ -20,7 +20,7 @@ pub enum AeroDamping {
 
 impl AeroDamping {
     /// μ at dynamic-pressure parameter β.
-    pub fn mu(&self, beta: f64) -> f64 {
+    pub(crate) fn mu(&self, beta: f64) -> f64 {
         match *self {
             AeroDamping::Mu(m) => m,
             AeroDamping::MachVelocity { mach, velocity } => {
@@ -46,7 +46,7 @@ pub struct Flow {
 
 impl Flow {
     /// Whether the flow damps the modes (aerodynamic μ or a modal ratio ζ > 0).
-    pub fn is_damped(&self) -> bool {
+    pub(crate) fn is_damped(&self) -> bool {
         self.damping.is_some() || self.damping_ratio > 0.0
     }
 

@@ -40,7 +40,7 @@ fn has_complex(k: &Mat<f64>, ka: &Mat<f64>, m: &Mat<f64>, sigma: f64, beta: f64)
 
 /// β_cr of the full-order system, bracketed within [`BRACKET`] × `beta_modal` and refined
 /// to [`TOLERANCE`].
-pub fn full_order_beta(model: &Model, flow: &Flow, beta_modal: f64) -> Result<Option<f64>> {
+pub(crate) fn full_order_beta(model: &Model, flow: &Flow, beta_modal: f64) -> Result<Option<f64>> {
     if model.dofs() > MAX_DOFS {
         return Err(Error::invalid(
             "full_order_check",

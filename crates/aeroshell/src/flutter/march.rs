@@ -112,7 +112,7 @@ impl Default for MarchOptions {
 impl MarchOptions {
     /// Checks the knobs: finite and positive, `event_step` and the shares in (0, 1],
     /// `max_growth` ≥ 1.
-    pub fn validate(&self) -> Result<()> {
+    pub(crate) fn validate(&self) -> Result<()> {
         use crate::error::Error;
         let check = |key: &str, v: f64, ok: bool, want: &str| {
             if v.is_finite() && ok {

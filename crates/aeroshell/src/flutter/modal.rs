@@ -167,7 +167,7 @@ impl Reduced {
         self.modes.omega2.is_empty()
     }
     /// Φᵀ C0 Φ per unit μ (computed on first use).
-    pub fn c0(&self) -> &Mat<f64> {
+    pub(crate) fn c0(&self) -> &Mat<f64> {
         self.projections.get(AeroOperator::C0)
     }
 }

@@ -88,7 +88,7 @@ impl Default for FlutterOptions {
 impl FlutterOptions {
     /// The structural damping g used in `flow`: as given, else
     /// [`DEFAULT_STRUCTURAL_DAMPING_G`] without damping in the flow and 0 with it.
-    pub fn damping_g(&self, flow: &Flow) -> f64 {
+    pub(crate) fn damping_g(&self, flow: &Flow) -> f64 {
         self.structural_damping_g.unwrap_or(if flow.is_damped() {
             0.0
         } else {
@@ -97,7 +97,7 @@ impl FlutterOptions {
     }
 
     /// Checks the knobs: finite, in range, `min_modes <= max_modes`.
-    pub fn validate(&self) -> Result<()> {
+    pub(crate) fn validate(&self) -> Result<()> {
         use crate::error::positive;
         if self.modes == Some(0) {
             return Err(Error::invalid("modes.count", 0, ">= 1"));
@@ -208,7 +208,7 @@ impl Default for BasisOptions {
 impl BasisOptions {
     /// Checks the knobs: the factors at least 1 (`min_growth` and `blind_growth` at
     /// least 2, so that a basis that falls short grows).
-    pub fn validate(&self) -> Result<()> {
+    pub(crate) fn validate(&self) -> Result<()> {
         for (key, v, min) in [
             ("strip_factor", self.strip_factor, 1),
             ("strip_max_factor", self.strip_max_factor, 1),

@@ -9,7 +9,7 @@ use faer::c64;
 /// Each prediction takes its nearest eigenvalue; only when two predictions claim the
 /// same one (branches close together) is the globally greedy assignment over all
 /// pairs, nearest first, made instead.
-pub fn match_branches(pred: &[c64], new: &[c64]) -> Vec<c64> {
+pub(crate) fn match_branches(pred: &[c64], new: &[c64]) -> Vec<c64> {
     let n = pred.len();
     let mut claim = vec![usize::MAX; n];
     let mut taken = vec![false; n];

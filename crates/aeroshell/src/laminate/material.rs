@@ -84,7 +84,7 @@ impl Material {
     }
 
     /// True when the material has a thermal expansion (α1 or α2 ≠ 0).
-    pub fn expands(&self) -> bool {
+    pub(crate) fn expands(&self) -> bool {
         self.alpha1 != 0.0 || self.alpha2 != 0.0
     }
 
@@ -100,14 +100,14 @@ impl Material {
 
     /// Checks the rules of [`Material::new`] on a material built field by field, with
     /// error keys prefixed by `prefix`.
-    pub fn validate(&self, prefix: &str) -> Result<()> {
+    pub(crate) fn validate(&self, prefix: &str) -> Result<()> {
         Self::named(prefix, self.e1, self.e2, self.g12, self.nu12, self.rho)?
             .with_expansion_named(prefix, self.alpha1, self.alpha2)
             .map(drop)
     }
 
     /// ν21 = ν12 E2 / E1.
-    pub fn nu21(&self) -> f64 {
+    pub(crate) fn nu21(&self) -> f64 {
         self.nu12 * self.e2 / self.e1
     }
 

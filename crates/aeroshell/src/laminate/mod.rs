@@ -11,4 +11,4 @@ pub use abd::{Abd, Laminate};
 pub use layup::parse_layup;
 pub use material::Material;
 pub use ply::{Ply, alpha_bar, qbar};
-pub use thermal::ThermalResultants;
+pub(crate) use thermal::ThermalResultants;

@@ -77,12 +77,12 @@ impl EdgeCondition {
     /// True for the conditions that leave both in-plane displacements free
     /// ([`EdgeCondition::SimplySupportedMovable`], [`EdgeCondition::ClampedMovable`]),
     /// whose model removes the rigid in-plane motion by point supports.
-    pub fn is_movable(&self) -> bool {
+    pub(crate) fn is_movable(&self) -> bool {
         matches!(self, Self::SimplySupportedMovable | Self::ClampedMovable)
     }
 
     /// Node-local DOFs (0..12) removed on an edge whose normal is α1 (`normal_is_1`) or α2.
-    pub fn constrained(&self, normal_is_1: bool) -> Vec<usize> {
+    pub(crate) fn constrained(&self, normal_is_1: bool) -> Vec<usize> {
         let (tan, nrm) = if normal_is_1 { (2, 1) } else { (1, 2) };
         let (u_normal, u_tangent) = if normal_is_1 {
             (FIELD_U, FIELD_V)
@@ -143,7 +143,7 @@ pub struct Boundary {
 impl Boundary {
     /// True when an edge of `revolution` (only x0, x1) or of a plate or panel (all four)
     /// is movable ([`EdgeCondition::is_movable`]).
-    pub fn has_movable(&self, revolution: bool) -> bool {
+    pub(crate) fn has_movable(&self, revolution: bool) -> bool {
         let edges: &[EdgeCondition] = if revolution {
             &[self.x0, self.x1]
         } else {

@@ -65,7 +65,7 @@ impl Mesh {
         }
     }
     /// Node id of grid point (i, j).
-    pub fn node(&self, i: usize, j: usize) -> usize {
+    pub(crate) fn node(&self, i: usize, j: usize) -> usize {
         let j = if self.periodic { j % self.ny() } else { j };
         j * (self.nx() + 1) + i
     }
@@ -74,7 +74,7 @@ impl Mesh {
         (node % (self.nx() + 1), node / (self.nx() + 1))
     }
     /// The element (ex, ey) with ex fastest.
-    pub fn element_index(&self, e: usize) -> (usize, usize) {
+    pub(crate) fn element_index(&self, e: usize) -> (usize, usize) {
         (e % self.nx(), e / self.nx())
     }
     /// Node ids of element e: corners (i, j), (i+1, j), (i, j+1), (i+1, j+1).

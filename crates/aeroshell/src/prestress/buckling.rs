@@ -72,7 +72,11 @@ impl Model {
     }
 
     /// As [`Model::buckling`] for a prestress state already computed on this model.
-    pub fn buckling_of(&self, field: PrestressField, opts: &BucklingOptions) -> Result<Buckling> {
+    pub(crate) fn buckling_of(
+        &self,
+        field: PrestressField,
+        opts: &BucklingOptions,
+    ) -> Result<Buckling> {
         let kg = self.geometric_stiffness(&field.resultants)?;
         let (k, dofs) = (self.base_stiffness(), self.dof_map());
         let n = dofs.len();

@@ -20,12 +20,12 @@ pub struct Resultants {
 
 impl Resultants {
     /// Elements covered.
-    pub fn element_count(&self) -> usize {
+    pub(crate) fn element_count(&self) -> usize {
         self.values.len() / self.per_element.max(1)
     }
 
     /// (N11, N22, N12) at Gauss point `point` of element `element`.
-    pub fn at(&self, element: usize, point: usize) -> [f64; 3] {
+    pub(crate) fn at(&self, element: usize, point: usize) -> [f64; 3] {
         self.values[element * self.per_element + point]
     }
 
@@ -65,14 +65,6 @@ impl Resultants {
         }
         r
     }
-
-    /// Every resultant multiplied by `factor`.
-    pub fn scaled(&self, factor: f64) -> Self {
-        Self {
-            values: self.values.iter().map(|v| v.map(|x| factor * x)).collect(),
-            ..self.clone()
-        }
-    }
 }
 
 /// A prestress applied to a model: the loads, the membrane resultants they give, the
@@ -87,19 +79,4 @@ pub struct PrestressField {
     pub thermal: ThermalResultants,
     /// Where the linear prestress is only an estimate or a load went into a support.
     pub warnings: Vec<String>,
-}
-
-impl PrestressField {
-    /// The field of the loads multiplied by `factor` (everything is linear in them).
-    pub fn scaled(&self, factor: f64) -> Self {
-        Self {
-            load: self.load.scaled(factor),
-            resultants: self.resultants.scaled(factor),
-            thermal: ThermalResultants {
-                n: self.thermal.n * factor,
-                m: self.thermal.m * factor,
-            },
-            warnings: self.warnings.clone(),
-        }
-    }
 }

@@ -40,7 +40,7 @@ impl PrestressState {
     }
 
     /// The case-file name.
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Self::Solved => "solved",
             Self::Membrane => "membrane",
@@ -149,7 +149,7 @@ impl Prestress {
     }
 
     /// The non-zero loads as `name = value, …` (for messages).
-    pub fn describe(&self) -> String {
+    pub(crate) fn describe(&self) -> String {
         let given: Vec<String> = self
             .named()
             .iter()
@@ -167,7 +167,7 @@ impl Prestress {
     /// every value finite; nx, ny, nxy on plates and panels only, axial_load on shells of
     /// revolution only; a membrane state of a pressure needs a membrane that carries it
     /// (not a plate, not a doubly curved panel of unequal curvatures).
-    pub fn validate(&self, surface: &dyn Surface) -> Result<()> {
+    pub(crate) fn validate(&self, surface: &dyn Surface) -> Result<()> {
         for (k, v) in self.named() {
             if !v.is_finite() {
                 return Err(Error::invalid(format!("prestress.{k}"), v, "finite"));

@@ -94,7 +94,7 @@ impl Model {
     /// K_G of the resultants `r` (those of [`Model::prestress_field`] on this model, or
     /// of an equally laid out state), assembled on the model's pattern: the surface
     /// element's ([`geometric_matrix`]) or the ring's ([`ring_geometric_matrix`]).
-    pub fn geometric_stiffness(&self, r: &Resultants) -> Result<SparseColMat<usize, f64>> {
+    pub(crate) fn geometric_stiffness(&self, r: &Resultants) -> Result<SparseColMat<usize, f64>> {
         let (mesh, surface) = (self.mesh(), self.surface());
         let order = self.quadrature_order();
         let ring = self.ring_waves();

@@ -33,7 +33,7 @@ impl Cone {
     }
 
     /// Radius of the parallel at s.
-    pub fn radius_at(&self, s: f64) -> f64 {
+    pub(crate) fn radius_at(&self, s: f64) -> f64 {
         self.r1 + s * self.alpha.sin()
     }
 }

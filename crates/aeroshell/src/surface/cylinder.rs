@@ -5,7 +5,7 @@ use crate::error::{Result, positive};
 
 /// Circular cylinder of length L and radius R.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Cylinder {
+pub(crate) struct Cylinder {
     /// Length.
     pub length: f64,
     /// Radius.
@@ -14,7 +14,7 @@ pub struct Cylinder {
 
 impl Cylinder {
     /// A validated cylinder.
-    pub fn new(length: f64, r: f64) -> Result<Self> {
+    pub(crate) fn new(length: f64, r: f64) -> Result<Self> {
         Ok(Self {
             length: positive("geometry.length", length)?,
             r: positive("geometry.radius", r)?,

@@ -9,7 +9,7 @@ mod cylinder;
 mod panel;
 
 pub use cone::Cone;
-pub use cylinder::Cylinder;
+pub(crate) use cylinder::Cylinder;
 pub use panel::{CylindricalPanel, DoublyCurvedPanel, Plate, SphericalPanel};
 
 /// Lamé parameters, curvatures and their first derivatives at one point.
@@ -33,7 +33,7 @@ pub struct Metric {
 
 impl Metric {
     /// A flat metric with unit Lamé parameters.
-    pub const FLAT: Metric = Metric {
+    pub(crate) const FLAT: Metric = Metric {
         a1: 1.0,
         a2: 1.0,
         a1_1: 0.0,

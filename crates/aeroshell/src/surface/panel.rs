@@ -87,7 +87,7 @@ pub struct SphericalPanel {
 
 impl SphericalPanel {
     /// A validated spherical panel (a < πR so the panel stays off the poles).
-    pub fn new(a: f64, b: f64, r: f64) -> Result<Self> {
+    pub(crate) fn new(a: f64, b: f64, r: f64) -> Result<Self> {
         let s = Self {
             a: positive("geometry.length", a)?,
             b: positive("geometry.width", b)?,
@@ -144,7 +144,7 @@ pub struct DoublyCurvedPanel {
 impl DoublyCurvedPanel {
     /// A validated doubly curved panel; a radius must be non-zero (its sign gives the
     /// side of the centre of curvature, ±∞ for none).
-    pub fn new(a: f64, b: f64, rx: f64, ry: f64) -> Result<Self> {
+    pub(crate) fn new(a: f64, b: f64, rx: f64, ry: f64) -> Result<Self> {
         for (k, v) in [("geometry.radius_x", rx), ("geometry.radius_y", ry)] {
             if v.is_nan() || v == 0.0 {
                 return Err(crate::Error::invalid(
