@@ -37,9 +37,9 @@ const NO_W: f64 = 1e-6;
 /// The rigid motions of K that carry no w, and how many zero modes carry w.
 pub(crate) struct RigidMotions {
     /// The in-plane rigid motions, M-orthonormal, one per column.
-    pub in_plane: Mat<f64>,
+    pub(crate) in_plane: Mat<f64>,
     /// Zero modes that carry w (an unconstrained structure).
-    pub with_w: usize,
+    pub(crate) with_w: usize,
 }
 
 /// The zero modes of K (|ω²| below [`ZERO`] max Kii/Mii among the lowest [`PROBE`]),

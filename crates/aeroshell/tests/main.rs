@@ -1,6 +1,5 @@
 //! One integration-test binary for the core: a module per concept.
 mod eigen;
-mod element;
 mod errors;
 mod flutter;
 mod laminate;

@@ -40,13 +40,13 @@ use faer::{Mat, Par};
 #[derive(Debug, Clone)]
 pub(crate) struct BucklingModes {
     /// μ ascending (positive only: the loads as given, scaled by μ, buckle the structure).
-    pub factors: Vec<f64>,
+    pub(crate) factors: Vec<f64>,
     /// Buckling modes, one per column, K-normalised (φᵀ K φ = 1).
-    pub vectors: Mat<f64>,
+    pub(crate) vectors: Mat<f64>,
     /// ‖(K + μ K_G) φ‖ / ‖K φ‖ of each pair.
-    pub residuals: Vec<f64>,
+    pub(crate) residuals: Vec<f64>,
     /// The path that gave them.
-    pub method: EigenMethod,
+    pub(crate) method: EigenMethod,
 }
 
 /// Largest system re-solved densely when the sparse path misses its residual check.

@@ -20,15 +20,15 @@ use faer::{Mat, MatMut, MatRef, Par};
 /// The deflated shift-invert operator S = P (K − σM)⁻¹ M.
 pub(crate) struct Operator<'a> {
     /// Factorization of K − σM.
-    pub si: &'a ShiftInvert,
+    pub(crate) si: &'a ShiftInvert,
     /// M (the scaled one the factorization was built with).
-    pub m: &'a SparseColMat<usize, f64>,
+    pub(crate) m: &'a SparseColMat<usize, f64>,
     /// Zero modes to project out, M-orthonormal (n × nz), and M Z.
-    pub z: MatRef<'a, f64>,
+    pub(crate) z: MatRef<'a, f64>,
     /// M Z.
-    pub mz: MatRef<'a, f64>,
+    pub(crate) mz: MatRef<'a, f64>,
     /// Parallelism of the solves and products.
-    pub par: Par,
+    pub(crate) par: Par,
 }
 
 impl Operator<'_> {
@@ -55,11 +55,11 @@ impl Operator<'_> {
 /// The wanted Ritz pairs, largest θ first.
 pub(crate) struct LanczosOutput {
     /// Ritz vectors X, one per column.
-    pub vectors: Mat<f64>,
+    pub(crate) vectors: Mat<f64>,
     /// M X.
-    pub m_vectors: Mat<f64>,
+    pub(crate) m_vectors: Mat<f64>,
     /// Pairs (from the top) that met the tolerance.
-    pub converged: usize,
+    pub(crate) converged: usize,
 }
 
 /// The basis built so far: blocks Q_i, M Q_i and the projected T.

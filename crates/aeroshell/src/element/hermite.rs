@@ -7,12 +7,12 @@
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 #[allow(missing_docs)]
 pub(crate) struct Jet {
-    pub f: f64,
-    pub d1: f64,
-    pub d2: f64,
-    pub d11: f64,
-    pub d22: f64,
-    pub d12: f64,
+    pub(crate) f: f64,
+    pub(crate) d1: f64,
+    pub(crate) d2: f64,
+    pub(crate) d11: f64,
+    pub(crate) d22: f64,
+    pub(crate) d12: f64,
 }
 
 /// The 16 shape-function jets of one field, indexed `node * 4 + k`.

@@ -23,16 +23,16 @@ pub use shell::{ElementMatrices, Rect, element_matrices};
 /// DOFs per node.
 pub const NODE_DOFS: usize = 12;
 /// DOFs per element.
-pub const ELEMENT_DOFS: usize = 48;
+pub(crate) const ELEMENT_DOFS: usize = 48;
 /// Offset of the u, v, w fields inside a node's 12 DOFs.
 pub(crate) const FIELD_U: usize = 0;
 /// Offset of v.
-pub const FIELD_V: usize = 4;
+pub(crate) const FIELD_V: usize = 4;
 /// Offset of w.
-pub const FIELD_W: usize = 8;
+pub(crate) const FIELD_W: usize = 8;
 
 /// Element DOF index of `field` (0, 4, 8), Hermite component `k` (0 value, 1 ∂1, 2 ∂2,
 /// 3 ∂12) at local node `node` (0..4, node = a + 2b for corner (a, b)).
-pub const fn dof(node: usize, field: usize, k: usize) -> usize {
+pub(crate) const fn dof(node: usize, field: usize, k: usize) -> usize {
     node * NODE_DOFS + field + k
 }

@@ -7,9 +7,9 @@ use crate::error::{Result, positive};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Cylinder {
     /// Length.
-    pub length: f64,
+    pub(crate) length: f64,
     /// Radius.
-    pub r: f64,
+    pub(crate) r: f64,
 }
 
 impl Cylinder {
