@@ -215,19 +215,9 @@ impl Case {
                     ),
                 ));
             }
-            // formulation.md: the symmetric strip and the one standing family are right only
-            // with flow along the generator.
-            let psi = self.aero.flow_angle_deg;
-            if !model.takes_flow_angle(psi) {
-                return Err(check::invalid(
-                    "aero.flow_angle_deg",
-                    psi,
-                    format!(
-                        "0 or 180 with shell.circumferential_model = {} (its modes are symmetric about the generator; use \"harmonic\" or \"harmonic_pair\" for flow at an angle)",
-                        check::quoted(model.name())
-                    ),
-                ));
-            }
+            // The symmetric strip and the one standing family carry flow along the generator
+            // only (the core's check and message).
+            model.check_flow_angle(self.aero.flow_angle_deg)?;
         }
         self.expected
             .as_ref()

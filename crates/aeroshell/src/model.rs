@@ -148,15 +148,16 @@ pub enum CircumferentialModel {
 }
 
 impl CircumferentialModel {
-    /// Whether this model can carry flow at `flow_angle_deg` to the generator: the
-    /// symmetric strip's modes are symmetric about θ = 0, which flow along the generator
-    /// (ψ = 0 or 180°) keeps and flow at an angle does not (its K2 term ∂w/∂θ couples
-    /// the even and odd families); the cyclic strip, the full mesh and the ring pair take
-    /// any angle; `Harmonic` as the family it picks for the wall
-    /// ([`Model::takes_flow_angle`]).
+    /// Whether a shell of revolution of this model carries flow at `flow_angle_deg` to
+    /// the generator (see [`check_flow_angle`]; `Harmonic` is taken as the pair it is on
+    /// an angle-ply wall, [`Model::check_flow_angle`] knows the wall).
+    pub fn check_flow_angle(self, flow_angle_deg: f64) -> Result<()> {
+        check_flow_angle(self, self == Self::HarmonicStanding, flow_angle_deg)
+    }
+
+    /// [`CircumferentialModel::check_flow_angle`] passes.
     pub fn takes_flow_angle(self, flow_angle_deg: f64) -> bool {
-        !matches!(self, Self::SymmetricStrip | Self::HarmonicStanding)
-            || along_generator(flow_angle_deg)
+        self.check_flow_angle(flow_angle_deg).is_ok()
     }
 
     /// True for the ring models (one element row along the generator, the harmonic exact).
@@ -209,6 +210,38 @@ impl CircumferentialModel {
 /// standing family carries.
 pub fn along_generator(flow_angle_deg: f64) -> bool {
     flow_angle_deg.to_radians().sin().abs() <= 1e-12
+}
+
+/// Whether a shell of revolution of `model` carries flow at `flow_angle_deg` to the
+/// generator. The symmetric strip's modes and those of one standing ring family
+/// (`standing`: `harmonic_standing`, or `harmonic` on a mirror-symmetric wall) are
+/// symmetric about θ = 0, which flow along the generator (ψ = 0 or 180°) keeps and flow
+/// at an angle does not (its K2 term ∂w/∂θ couples the even and odd families); the cyclic
+/// strip, the full mesh and the ring pair take any angle. The error names the models
+/// that do.
+fn check_flow_angle(
+    model: CircumferentialModel,
+    standing: bool,
+    flow_angle_deg: f64,
+) -> Result<()> {
+    let one_family = standing || model == CircumferentialModel::SymmetricStrip;
+    if !one_family || along_generator(flow_angle_deg) {
+        return Ok(());
+    }
+    let remedy = match model {
+        CircumferentialModel::SymmetricStrip => {
+            "\"harmonic\" (an angle-ply wall) or \"harmonic_pair\""
+        }
+        _ => "\"harmonic_pair\"",
+    };
+    Err(Error::invalid(
+        "aero.flow_angle_deg",
+        flow_angle_deg,
+        format!(
+            "0 or 180 on a {} shell of this wall (its modes are symmetric about the generator; use shell.circumferential_model = {remedy} for flow at an angle)",
+            model.name()
+        ),
+    ))
 }
 
 /// Ring elements along the generator by default at least ([`ModelOptions::default_mesh`]).
@@ -727,12 +760,19 @@ impl Model {
         }
     }
 
-    /// Whether this model carries flow at `flow_angle_deg` to the generator: a symmetric
-    /// strip and a one-family ring only along it ([`CircumferentialModel::takes_flow_angle`]).
+    /// Whether this model carries flow at `flow_angle_deg` to the generator: a plate or
+    /// panel any; a symmetric strip and a one-family ring only along it (the error of
+    /// [`check_flow_angle`]).
+    pub fn check_flow_angle(&self, flow_angle_deg: f64) -> Result<()> {
+        if !self.geometry.is_revolution() {
+            return Ok(());
+        }
+        check_flow_angle(self.options.circumferential, self.standing, flow_angle_deg)
+    }
+
+    /// [`Model::check_flow_angle`] passes.
     pub(crate) fn takes_flow_angle(&self, flow_angle_deg: f64) -> bool {
-        let one_family =
-            self.standing || self.options.circumferential == CircumferentialModel::SymmetricStrip;
-        !self.geometry.is_revolution() || !one_family || along_generator(flow_angle_deg)
+        self.check_flow_angle(flow_angle_deg).is_ok()
     }
 
     /// True for a ring of one standing family (u, w ∝ cos nθ, v ∝ sin nθ).

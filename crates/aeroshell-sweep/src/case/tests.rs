@@ -539,7 +539,7 @@ fn harmonic_carries_flow_at_an_angle_as_the_pair() {
         let m = err(&angled(&ring_cone(Some("harmonic_standing"), theta), 30.0));
         assert_eq!(
             m,
-            "aero.flow_angle_deg must be 0 or 180 with shell.circumferential_model = \"harmonic_standing\" (its modes are symmetric about the generator; use \"harmonic\" or \"harmonic_pair\" for flow at an angle), got 30"
+            "aero.flow_angle_deg must be 0 or 180 on a harmonic_standing shell of this wall (its modes are symmetric about the generator; use shell.circumferential_model = \"harmonic_pair\" for flow at an angle), got 30"
         );
     }
     Case::from_toml_str(&angled(&ring_cone(Some("harmonic_pair"), 0.0), 30.0)).unwrap();
@@ -558,8 +558,10 @@ fn flow_at_an_angle_needs_a_strip_that_can_carry_it() {
     );
     let m = err(&sym);
     assert!(
-        m.starts_with("aero.flow_angle_deg must be 0 or 180 with shell.circumferential_model = \"symmetric_strip\"")
-            && m.contains("use \"harmonic\" or \"harmonic_pair\" for flow at an angle"),
+        m.starts_with("aero.flow_angle_deg must be 0 or 180 on a symmetric_strip shell")
+            && m.contains(
+                "use shell.circumferential_model = \"harmonic\" (an angle-ply wall) or \"harmonic_pair\" for flow at an angle"
+            ),
         "{m}"
     );
     assert!(m.ends_with("got 30"), "{m}");
