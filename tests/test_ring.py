@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import inspect
 import math
 import typing
 from typing import Any
@@ -43,6 +44,9 @@ def test_the_literal_is_the_cores_list() -> None:
 
 
 def test_harmonic_is_the_default() -> None:
+    # The default is the core's: the Python class and the extension pass None, not a name.
+    for cls in (ae.Model, _native.Model):
+        assert inspect.signature(cls).parameters["circumferential_model"].default is None
     m = ae.Model(CYLINDER, WALL, SS, nx=6, n=12)
     assert m.native.options()["circumferential_model"] == "harmonic"
     assert m.ring_waves == 12 and m.standing_ring and m.mesh_size == (6, 1)

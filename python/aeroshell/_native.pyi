@@ -145,7 +145,7 @@ class Model:
         nx: int | None = None,
         ny: int | None = None,
         n: int | None = None,
-        circumferential_model: str = "harmonic",
+        circumferential_model: str | None = None,
         quadrature: int | None = None,
     ) -> Model: ...
     @property
@@ -183,7 +183,7 @@ class Model:
         nxy: float = 0.0,
         axial_load: float = 0.0,
         pressure: float = 0.0,
-        state: str = "solved",
+        state: str | None = None,
     ) -> Model: ...
     def buckling(
         self,
@@ -194,8 +194,8 @@ class Model:
         nxy: float = 0.0,
         axial_load: float = 0.0,
         pressure: float = 0.0,
-        state: str = "solved",
-        count: int = 4,
+        state: str | None = None,
+        count: int | None = None,
     ) -> tuple[NDArray[np.float64], NDArray[np.float64], float | None, list[str]]: ...
     def stiffness(self) -> _Csc: ...
     def mass(self) -> _Csc: ...

@@ -171,8 +171,9 @@ class Model:
     ``nx`` × ``ny`` elements (``None``: converged defaults). Cylinders and cones need ``n``,
     the circumferential wave number, and take a ``circumferential_model``:
 
-    - ``"harmonic"`` (default): the exact single harmonic n by ring elements along the
-      generator (``nx`` of them, default 20; ``ny`` absent or 1). On a mirror-symmetric
+    - ``"harmonic"`` (the core's default, taken for ``None``): the exact single harmonic
+      n by ring elements along the generator (``nx`` of them, default 20; ``ny`` absent
+      or 1). On a mirror-symmetric
       wall (no A16, A26, B16, B26, D16, D26) one standing family, u, w ∝ cos nθ and
       v ∝ sin nθ, exact in flow along the generator, the only flow it takes (flow at an
       angle raises :class:`~aeroshell.InputError` naming ``"harmonic_pair"``); on any other
@@ -204,7 +205,7 @@ class Model:
         nx: int | None = None,
         ny: int | None = None,
         n: int | None = None,
-        circumferential_model: CircumferentialModel = "harmonic",
+        circumferential_model: CircumferentialModel | None = None,
         quadrature: int | None = None,
     ) -> None:
         boundary = BoundaryConditions() if boundary is None else boundary
@@ -340,14 +341,15 @@ class Model:
         nxy: float = 0.0,
         axial_load: float = 0.0,
         pressure: float = 0.0,
-        state: Literal["solved", "membrane"] = "solved",
+        state: Literal["solved", "membrane"] | None = None,
     ) -> Model:
         """This structure prestressed (stiffness K + K_G): a temperature change
         ``delta_t`` (with ``delta_t_gradient`` through the thickness; the plies need a
         thermal expansion), edge resultants ``nx``, ``ny``, ``nxy`` (plates and panels,
         compression negative, x along α1), ``axial_load`` and external ``pressure``
         (cylinders and cones). ``state``: ``"solved"`` (a static solve on this mesh and
-        its edges) or ``"membrane"`` (the uniform membrane state). Every analysis of the
+        its edges) or ``"membrane"`` (the uniform membrane state); ``None``: the core's
+        default (``"solved"``). Every analysis of the
         returned model includes the prestress; a load at or beyond buckling raises
         :class:`~aeroshell.InputError`."""
         loads: dict[str, Any] = dict(
@@ -372,12 +374,12 @@ class Model:
         nxy: float = 0.0,
         axial_load: float = 0.0,
         pressure: float = 0.0,
-        state: Literal["solved", "membrane"] = "solved",
-        count: int = 4,
+        state: Literal["solved", "membrane"] | None = None,
+        count: int | None = None,
     ) -> Buckling:
         """The lowest ``count`` linear buckling factors μ of the loads (as in
         :meth:`prestressed`) on this structure without prestress: μ times the loads
-        buckles it. A load without compression raises :class:`~aeroshell.InputError`."""
+        buckles it (``None``: the core's default count, 4). A load without compression raises :class:`~aeroshell.InputError`."""
         factors, modes, dtcr, warnings = self._model.buckling(
             delta_t, delta_t_gradient, nx, ny, nxy, axial_load, pressure, state, count
         )

@@ -36,7 +36,8 @@ type BucklingOut<'py> = (
 
 /// The core prestress of the loads (delta_t, delta_t_gradient, nx, ny, nxy, axial_load,
 /// pressure) in the state named `state`.
-fn prestress(v: [f64; 7], state: &str) -> Result<Prestress, Error> {
+/// `state` `None`: the core's default ([`PrestressState::default`]).
+fn prestress(v: [f64; 7], state: Option<&str>) -> Result<Prestress, Error> {
     Ok(Prestress {
         delta_t: v[0],
         delta_t_gradient: v[1],
@@ -45,7 +46,10 @@ fn prestress(v: [f64; 7], state: &str) -> Result<Prestress, Error> {
         nxy: v[4],
         axial_load: v[5],
         pressure: v[6],
-        state: PrestressState::parse("prestress.state", state)?,
+        state: match state {
+            Some(s) => PrestressState::parse("prestress.state", s)?,
+            None => PrestressState::default(),
+        },
     })
 }
 
@@ -94,9 +98,9 @@ impl PyModel {
 impl PyModel {
     /// Meshes `geometry`, applies `boundary`, assembles K and M. `n` (circumferential
     /// waves) is required for cylinders and cones; `circumferential_model` is a name of
-    /// `CircumferentialModel::ALL` (default the ring, `harmonic`).
+    /// `CircumferentialModel::ALL` (`None`: the core's default, `CircumferentialModel::default`).
     #[new]
-    #[pyo3(signature = (geometry, laminate, boundary, nx = None, ny = None, n = None, circumferential_model = "harmonic", quadrature = None))]
+    #[pyo3(signature = (geometry, laminate, boundary, nx = None, ny = None, n = None, circumferential_model = None, quadrature = None))]
     fn new(
         py: Python<'_>,
         geometry: PyGeometry,
@@ -105,10 +109,13 @@ impl PyModel {
         nx: Option<usize>,
         ny: Option<usize>,
         n: Option<usize>,
-        circumferential_model: &str,
+        circumferential_model: Option<&str>,
         quadrature: Option<usize>,
     ) -> PyResultA<Self> {
-        let circumferential = circumferential(circumferential_model)?;
+        let circumferential = match circumferential_model {
+            Some(name) => circumferential(name)?,
+            None => CircumferentialModel::default(),
+        };
         if !geometry.0.is_revolution() && n.is_some() {
             return Err(Error::invalid(
                 "shell.n",
@@ -222,9 +229,9 @@ impl PyModel {
     }
 
     /// This structure prestressed by the loads (core `Prestress`, compression negative,
-    /// x along α1; `state` "solved" or "membrane"): stiffness K + K_G. Refused at or
-    /// beyond buckling.
-    #[pyo3(signature = (delta_t = 0.0, delta_t_gradient = 0.0, nx = 0.0, ny = 0.0, nxy = 0.0, axial_load = 0.0, pressure = 0.0, state = "solved"))]
+    /// x along α1; `state` "solved" or "membrane", `None` the core's default): stiffness
+    /// K + K_G. Refused at or beyond buckling.
+    #[pyo3(signature = (delta_t = 0.0, delta_t_gradient = 0.0, nx = 0.0, ny = 0.0, nxy = 0.0, axial_load = 0.0, pressure = 0.0, state = None))]
     #[allow(clippy::too_many_arguments)]
     fn prestressed(
         &self,
@@ -236,7 +243,7 @@ impl PyModel {
         nxy: f64,
         axial_load: f64,
         pressure: f64,
-        state: &str,
+        state: Option<&str>,
     ) -> PyResultA<Self> {
         let load = prestress(
             [delta_t, delta_t_gradient, nx, ny, nxy, axial_load, pressure],
@@ -247,8 +254,8 @@ impl PyModel {
 
     /// The lowest `count` buckling factors μ of the loads (as `prestressed`) on this
     /// structure without prestress: (factors, K-normalised modes dofs × count, ΔT_cr or
-    /// None, warnings).
-    #[pyo3(signature = (delta_t = 0.0, delta_t_gradient = 0.0, nx = 0.0, ny = 0.0, nxy = 0.0, axial_load = 0.0, pressure = 0.0, state = "solved", count = 4))]
+    /// None, warnings); `count` `None`: the core's default (`BucklingOptions::default`).
+    #[pyo3(signature = (delta_t = 0.0, delta_t_gradient = 0.0, nx = 0.0, ny = 0.0, nxy = 0.0, axial_load = 0.0, pressure = 0.0, state = None, count = None))]
     #[allow(clippy::too_many_arguments)]
     fn buckling<'py>(
         &self,
@@ -260,16 +267,17 @@ impl PyModel {
         nxy: f64,
         axial_load: f64,
         pressure: f64,
-        state: &str,
-        count: usize,
+        state: Option<&str>,
+        count: Option<usize>,
     ) -> PyResultA<BucklingOut<'py>> {
         let load = prestress(
             [delta_t, delta_t_gradient, nx, ny, nxy, axial_load, pressure],
             state,
         )?;
+        let defaults = BucklingOptions::default();
         let opts = BucklingOptions {
-            count,
-            eigen: EigenOptions::default(),
+            count: count.unwrap_or(defaults.count),
+            ..defaults
         };
         let b = run(py, || self.0.buckling(&load, &opts))?;
         let v = &b.modes;
