@@ -763,7 +763,7 @@ impl Model {
     /// Whether this model carries flow at `flow_angle_deg` to the generator: a plate or
     /// panel any; a symmetric strip and a one-family ring only along it (the error of
     /// [`check_flow_angle`]).
-    pub fn check_flow_angle(&self, flow_angle_deg: f64) -> Result<()> {
+    pub(crate) fn check_flow_angle(&self, flow_angle_deg: f64) -> Result<()> {
         if !self.geometry.is_revolution() {
             return Ok(());
         }

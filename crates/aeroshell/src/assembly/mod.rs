@@ -8,6 +8,7 @@ mod rows;
 
 pub use dof_map::DofMap;
 pub use pattern::Pattern;
-pub use product::{spmm, spmm_into, spmm_t_into, spmm_t_pair_into};
+pub use product::spmm;
+pub(crate) use product::{spmm_into, spmm_t_into, spmm_t_pair_into};
 pub(crate) use restrict::restricted;
 pub(crate) use rows::RowShared;

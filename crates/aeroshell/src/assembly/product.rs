@@ -21,7 +21,7 @@ pub fn spmm(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>) -> Mat<f64> {
 }
 
 /// Y = A X into a preallocated Y (scatter form, any A).
-pub fn spmm_into(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
+pub(crate) fn spmm_into(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
     let (cp, ri, v) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
     let n = a.nrows();
     let mut acc = vec![0.0; GROUP * n];
@@ -63,7 +63,7 @@ pub fn spmm_into(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, mut y: MatMut
 /// `Seq`, row ranges of Y run on rayon's pool; every entry is summed by one thread in
 /// the fixed order of A's column, so the result is bitwise the same for any thread
 /// count.
-pub fn spmm_t_into(
+pub(crate) fn spmm_t_into(
     a: &SparseColMat<usize, f64>,
     x: MatRef<'_, f64>,
     mut y: MatMut<'_, f64>,
@@ -142,7 +142,7 @@ fn gather<const L: usize>(
 /// pass: the indices and the gathered rows of X serve both, which makes the pair
 /// ≈ 1.5× cheaper than two [`spmm_t_into`] calls. Falls back to two calls when the
 /// patterns differ. Same summation order as [`spmm_t_into`]: bitwise equal results.
-pub fn spmm_t_pair_into(
+pub(crate) fn spmm_t_pair_into(
     a: &SparseColMat<usize, f64>,
     b: &SparseColMat<usize, f64>,
     x: MatRef<'_, f64>,

@@ -34,7 +34,7 @@ pub fn qbar(q: &Matrix3<f64>, angle_deg: f64) -> Matrix3<f64> {
 /// The thermal expansion of a ply rotated by θ in the laminate axes, engineering shear:
 /// ᾱ = (α1 c² + α2 s², α1 s² + α2 c², 2 (α1 − α2) s c), the strain a free ply takes per
 /// unit temperature rise.
-pub fn alpha_bar(material: &Material, angle_deg: f64) -> Vector3<f64> {
+pub(crate) fn alpha_bar(material: &Material, angle_deg: f64) -> Vector3<f64> {
     let (s, c) = angle_deg.to_radians().sin_cos();
     let (a1, a2) = (material.alpha1, material.alpha2);
     Vector3::new(

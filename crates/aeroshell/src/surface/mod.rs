@@ -10,7 +10,8 @@ mod panel;
 
 pub use cone::Cone;
 pub(crate) use cylinder::Cylinder;
-pub use panel::{CylindricalPanel, DoublyCurvedPanel, Plate, SphericalPanel};
+pub use panel::Plate;
+pub(crate) use panel::{CylindricalPanel, DoublyCurvedPanel, SphericalPanel};
 
 /// Lamé parameters, curvatures and their first derivatives at one point.
 /// `a1_2` is ∂A1/∂α2, `a2_1` is ∂A2/∂α1, `k2_1` is ∂(1/R2)/∂α1, and so on.

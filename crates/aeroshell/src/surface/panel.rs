@@ -36,18 +36,18 @@ impl Surface for Plate {
 
 /// Cylindrical panel, axis along α1 = x, α2 = arc length y: A1 = A2 = 1, 1/R2 = 1/R.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CylindricalPanel {
+pub(crate) struct CylindricalPanel {
     /// Axial length.
-    pub a: f64,
+    pub(crate) a: f64,
     /// Arc width.
-    pub b: f64,
+    pub(crate) b: f64,
     /// Radius.
-    pub r: f64,
+    pub(crate) r: f64,
 }
 
 impl CylindricalPanel {
     /// A validated cylindrical panel.
-    pub fn new(a: f64, b: f64, r: f64) -> Result<Self> {
+    pub(crate) fn new(a: f64, b: f64, r: f64) -> Result<Self> {
         Ok(Self {
             a: positive("geometry.length", a)?,
             b: positive("geometry.width", b)?,
@@ -76,13 +76,13 @@ impl Surface for CylindricalPanel {
 /// edge, α2 = parallel arc at the equator. With φ = (s − a/2)/R the latitude,
 /// A1 = 1, A2 = cos φ, 1/R1 = 1/R2 = 1/R.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SphericalPanel {
+pub(crate) struct SphericalPanel {
     /// Meridian arc length.
-    pub a: f64,
+    pub(crate) a: f64,
     /// Equatorial arc width.
-    pub b: f64,
+    pub(crate) b: f64,
     /// Radius.
-    pub r: f64,
+    pub(crate) r: f64,
 }
 
 impl SphericalPanel {
@@ -130,15 +130,15 @@ impl Surface for SphericalPanel {
 /// Doubly curved shallow panel: A1 = A2 = 1, 1/R1 = 1/Rx, 1/R2 = 1/Ry (either may be 0
 /// through an infinite radius).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DoublyCurvedPanel {
+pub(crate) struct DoublyCurvedPanel {
     /// Length along x.
-    pub a: f64,
+    pub(crate) a: f64,
     /// Width along y.
-    pub b: f64,
+    pub(crate) b: f64,
     /// Radius of curvature along x (may be infinite).
-    pub rx: f64,
+    pub(crate) rx: f64,
     /// Radius of curvature along y (may be infinite).
-    pub ry: f64,
+    pub(crate) ry: f64,
 }
 
 impl DoublyCurvedPanel {
