@@ -127,7 +127,7 @@ pub enum CircumferentialModel {
     /// The whole 2π circumference, periodic.
     Full,
     /// The exact single harmonic n by ring elements along the generator
-    /// ([`crate::element::ring_matrices`]): [`CircumferentialModel::HarmonicStanding`] on
+    /// (`crate::element::ring_matrices`): [`CircumferentialModel::HarmonicStanding`] on
     /// a mirror-symmetric wall ([`crate::laminate::Abd::is_reflection_symmetric`]; exact
     /// there in flow along the generator, the only flow it takes),
     /// [`CircumferentialModel::HarmonicPair`] on any other wall. The default.
@@ -149,8 +149,10 @@ pub enum CircumferentialModel {
 
 impl CircumferentialModel {
     /// Whether a shell of revolution of this model carries flow at `flow_angle_deg` to
-    /// the generator (see [`check_flow_angle`]; `Harmonic` is taken as the pair it is on
-    /// an angle-ply wall, [`Model::check_flow_angle`] knows the wall).
+    /// the generator: the symmetric strip and `HarmonicStanding` only along it (their
+    /// modes are symmetric about θ = 0), the others at any angle (`Harmonic` is taken as
+    /// the pair it is on an angle-ply wall; a [`Model`] knows its wall). The error names
+    /// the models that carry flow at an angle.
     pub fn check_flow_angle(self, flow_angle_deg: f64) -> Result<()> {
         check_flow_angle(self, self == Self::HarmonicStanding, flow_angle_deg)
     }
@@ -616,8 +618,8 @@ impl Model {
     }
 
     /// The node-local (node, slot) in-plane value DOFs held as point supports of movable
-    /// edges ([`crate::mesh::EdgeCondition::is_movable`]; empty without them): one per
-    /// rigid in-plane motion those edges leave ([`crate::supports`]).
+    /// edges (`crate::mesh::EdgeCondition::is_movable`; empty without them): one per
+    /// rigid in-plane motion those edges leave (`crate::supports`).
     pub fn point_supports(&self) -> &[(usize, usize)] {
         &self.point_supports
     }
@@ -845,7 +847,7 @@ impl Model {
     }
 
     /// The dominant multiple of `n` among those this model's strip carries
-    /// ([`Model::strip_candidates`]) in a field.
+    /// (`Model::strip_candidates`) in a field.
     pub fn dominant_harmonic(&self, q: &[f64], n: usize) -> usize {
         self.harmonic_table(&self.strip_candidates(n)).dominant(q)
     }
@@ -870,7 +872,7 @@ impl Model {
     }
 
     /// As [`Model::modes`], extending `prior`, the lowest modes of this model from an
-    /// earlier call (see [`crate::eigen::modes_extending`]).
+    /// earlier call (see `crate::eigen::modes_extending`).
     pub fn modes_extending(
         &self,
         count: usize,

@@ -148,8 +148,10 @@ impl Projections {
 }
 
 impl Reduced {
-    /// Projects the aerodynamic operators of `model` for `flow` on `modes` (see
-    /// [`ModalBasis::new`]).
+    /// Projects the aerodynamic operators of `model` for `flow` on the kept `modes`: a
+    /// zero-frequency mode carrying no w is dropped (one carrying w is an error: the
+    /// structure is unconstrained), and on a strip the modes of other circumferential
+    /// harmonics are left out ([`KeptModes`] lists both).
     pub fn new(model: &Model, modes: &Modes, flow: &Flow) -> Result<Self> {
         Ok(ModalBasis::new(model, modes)?.reduced(flow))
     }

@@ -29,7 +29,7 @@ impl ThermalResultants {
 impl Laminate {
     /// N_T and M_T for the temperature change ΔT(z) = `delta_t` + `gradient` z (z from the
     /// mid-surface towards +w; `gradient` = dT/dz), each ply's expansion ᾱ rotated to the
-    /// laminate axes ([`alpha_bar`]):
+    /// laminate axes (`alpha_bar`):
     /// ∫ ΔT dz = ΔT (z1 − z0) + g (z1² − z0²)/2, ∫ ΔT z dz = ΔT (z1² − z0²)/2 + g (z1³ − z0³)/3.
     pub fn thermal_resultants(&self, delta_t: f64, gradient: f64) -> ThermalResultants {
         let mut z0 = -0.5 * self.thickness();

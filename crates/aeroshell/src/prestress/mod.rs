@@ -5,7 +5,7 @@
 //! state N = (N11, N22, N12) at every Gauss point ([`Model::prestress_field`]): by a
 //! linear static solve on the structure's own mesh and edge conditions, or as the
 //! uniform membrane state of the loads ([`PrestressState`]). Its geometric stiffness
-//! K_G (Donnell's rotations, [`crate::element::geometric_matrix`]) enters
+//! K_G (Donnell's rotations, `crate::element::geometric_matrix`) enters
 //!
 //! - [`Model::prestressed`]: the model of stiffness K + K_G, on which every analysis of
 //!   a model runs unchanged (natural modes, flutter at any flow angle, damping, the
