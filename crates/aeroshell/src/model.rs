@@ -637,7 +637,7 @@ impl Model {
     }
 
     /// Gauss points per direction of the element rule.
-    pub(crate) fn quadrature_order(&self) -> usize {
+    pub fn quadrature_order(&self) -> usize {
         self.order
     }
 

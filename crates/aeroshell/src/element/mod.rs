@@ -15,7 +15,7 @@ pub(crate) use geometric::{geometric_matrix, ring_geometric_matrix};
 pub(crate) use hermite::hermite_1d;
 pub(crate) use hermite::{Jet, ShapeJets, shape_jets};
 pub(crate) use kinematics::{strain_matrix, strains};
-pub(crate) use quadrature::gauss_legendre;
+pub use quadrature::gauss_legendre;
 pub(crate) use ring::{STANDING_HELD, ring_aero_blocks, ring_matrices};
 pub use shell::{ElementMatrices, Rect, element_matrices};
 

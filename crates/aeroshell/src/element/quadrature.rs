@@ -1,7 +1,7 @@
 //! Gauss–Legendre quadrature on [−1, 1].
 
 /// Points and weights of the `n`-point Gauss–Legendre rule, by Newton iteration on Pn.
-pub(crate) fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
     let mut out = Vec::with_capacity(n);
     for i in 0..n {
         // Chebyshev-like initial guess, then Newton on the Legendre polynomial.

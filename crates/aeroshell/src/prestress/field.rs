@@ -25,7 +25,7 @@ impl Resultants {
     }
 
     /// (N11, N22, N12) at Gauss point `point` of element `element`.
-    pub(crate) fn at(&self, element: usize, point: usize) -> [f64; 3] {
+    pub fn at(&self, element: usize, point: usize) -> [f64; 3] {
         self.values[element * self.per_element + point]
     }
 
