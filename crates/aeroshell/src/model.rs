@@ -772,11 +772,6 @@ impl Model {
         check_flow_angle(self.options.circumferential, self.standing, flow_angle_deg)
     }
 
-    /// [`Model::check_flow_angle`] passes.
-    pub(crate) fn takes_flow_angle(&self, flow_angle_deg: f64) -> bool {
-        self.check_flow_angle(flow_angle_deg).is_ok()
-    }
-
     /// True for a ring of one standing family (u, w ∝ cos nθ, v ∝ sin nθ).
     pub fn is_standing_ring(&self) -> bool {
         self.standing

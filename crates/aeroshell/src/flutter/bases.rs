@@ -13,24 +13,7 @@ use std::sync::OnceLock;
 /// Flow at an angle to the generator only where the circumferential model can carry
 /// it ([`crate::CircumferentialModel::takes_flow_angle`]).
 fn check_flow_on(model: &Model, flow: &Flow) -> Result<()> {
-    let psi = flow.flow_angle_deg;
-    if !model.takes_flow_angle(psi) {
-        let remedy = match model.options().circumferential {
-            crate::model::CircumferentialModel::SymmetricStrip => {
-                "\"harmonic\" (an angle-ply wall) or \"harmonic_pair\""
-            }
-            _ => "\"harmonic_pair\"",
-        };
-        return Err(Error::invalid(
-            "aero.flow_angle_deg",
-            psi,
-            format!(
-                "0 or 180 on a {} shell of this wall (its modes are symmetric about the generator; use shell.circumferential_model = {remedy} for flow at an angle)",
-                model.options().circumferential.name()
-            ),
-        ));
-    }
-    Ok(())
+    model.check_flow_angle(flow.flow_angle_deg)
 }
 
 /// A shell of revolution modelled by a symmetric or cyclic strip (its basis keeps only
