@@ -41,7 +41,7 @@ pub struct ElementMatrices {
     pub m: Box<SMatrix<f64, ELEMENT_DOFS, ELEMENT_DOFS>>,
 }
 
-/// K and M of the element on `rect`, with laminate stiffness `c` ([[A,B],[B,D]]), mass
+/// K and M of the element on `rect`, with laminate stiffness `c` (`[[A, B], [B, D]]`), mass
 /// per area `i0`, and an `order`-point Gauss rule in each direction.
 pub fn element_matrices(
     surface: &dyn Surface,

@@ -279,8 +279,10 @@ impl<'m> FlutterBases<'m> {
         self.flutter_at(flow, extend_past_boundary, self.opts.structural_damping_g)
     }
 
-    /// As [`FlutterBases::flutter_extended`] at the structural damping
-    /// `structural_damping_g` in place of the options' (a sweep over g shares the bases).
+    /// The flutter boundary in `flow` on the smallest basis that converges, searched on to
+    /// `extend_past_boundary` × β_g (a coalescence diagram wants the loci past the onset;
+    /// a sweep point only β_g) at the structural damping `structural_damping_g` in place
+    /// of the options' (a sweep over g shares the bases).
     pub fn flutter_at(
         &self,
         flow: &Flow,

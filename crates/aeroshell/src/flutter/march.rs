@@ -72,7 +72,7 @@ pub struct MarchOptions {
     /// β: across a long step the branches that change state (and their neighbours) cannot
     /// be told apart by continuity.
     pub event_step: f64,
-    /// With a guide β ([`March::guide`]), a step that would pass one of these multiples of
+    /// With a guide β (the previous mode count's β_g), a step that would pass one of these multiples of
     /// it ends there instead, so that the onset near the guide falls into a short step.
     pub guide_marks: [f64; 2],
     /// Share of the linear extrapolation's distance to where two real trusted branches
@@ -83,7 +83,8 @@ pub struct MarchOptions {
     /// close back onto the real axis that a step may take.
     pub complex_gap_share: f64,
     /// Share of the β at which the first- or second-order terms close a gap between two
-    /// trusted modes that the first step from β = 0 may take ([`first_step`]).
+    /// trusted modes that the first step from β = 0 may take (second order in β: piston
+    /// theory leaves K̄a's diagonal nearly zero).
     pub first_step_share: f64,
     /// Multiple of the linear extrapolation's distance to the search's g that a step may
     /// take while an interval's required damping is below it: g grows as √(β − β_onset)
