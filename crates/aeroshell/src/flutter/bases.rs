@@ -10,12 +10,6 @@ use crate::error::{Error, Result};
 use crate::model::Model;
 use std::sync::OnceLock;
 
-/// Flow at an angle to the generator only where the circumferential model can carry
-/// it ([`crate::CircumferentialModel::takes_flow_angle`]).
-fn check_flow_on(model: &Model, flow: &Flow) -> Result<()> {
-    model.check_flow_angle(flow.flow_angle_deg)
-}
-
 /// A shell of revolution modelled by a symmetric or cyclic strip (its basis keeps only
 /// the n-wave share of the natural modes).
 fn is_strip(model: &Model) -> bool {
@@ -295,7 +289,7 @@ impl<'m> FlutterBases<'m> {
         };
         opts.validate()?;
         flow.validate()?;
-        check_flow_on(self.model, flow)?;
+        self.model.check_flow_angle(flow.flow_angle_deg)?;
         check_extension(extend_past_boundary)?;
         let mut prior = Vec::new();
         let mut pending = None;
@@ -370,7 +364,7 @@ impl Model {
         opts: &FlutterOptions,
     ) -> Result<FlutterResult> {
         flow.validate()?;
-        check_flow_on(self, flow)?;
+        self.check_flow_angle(flow.flow_angle_deg)?;
         opts.validate()?;
         let reduced = ModalBasis::new(self, modes)?.reduced(flow);
         let verify = verify_on(self, false);
